@@ -1,0 +1,25 @@
+// The widths parameter of Mux and Demux: positive integers, or -1 for one inferred entry.
+#pragma once
+
+#include <cmath>
+#include <vector>
+
+#include "block_util.hpp"
+
+namespace superblock::stdblocks {
+
+inline std::vector<int> readWidths(const Params& p) {
+  const Eigen::VectorXd v = p.vector("widths");
+  std::vector<int> out;
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    const double x = v(i);
+    if (!(x == std::round(x)) || !(x >= 1 || x == -1))
+      p.fail("widths", "widths[" + std::to_string(i) + "] is " + num(x) +
+                           "; each width is a positive integer, or -1 to infer it");
+    out.push_back(static_cast<int>(x));
+  }
+  if (out.empty()) p.fail("widths", "widths is empty; give one width per port");
+  return out;
+}
+
+}  // namespace superblock::stdblocks

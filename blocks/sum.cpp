@@ -1,0 +1,60 @@
+// Sum: y = sum_k s_k u_k with signs s_k from a string like "+-+".
+#include "elementwise.hpp"
+#include "std_blocks.hpp"
+
+namespace superblock::stdblocks {
+namespace {
+
+class Sum final : public Block {
+ public:
+  explicit Sum(const Params& p) : where_(p.blockLocation()) {
+    const std::string& signs = p.string("signs");
+    if (signs.empty()) p.fail("signs", "signs is empty; give one '+' or '-' per input, e.g. \"+-\"");
+    for (std::size_t k = 0; k < signs.size(); ++k) {
+      if (signs[k] != '+' && signs[k] != '-')
+        p.fail("signs", "signs \"" + signs + "\": character '" + std::string(1, signs[k]) + "' at position " +
+                            std::to_string(k + 1) + " is not '+' or '-'");
+      sign_.push_back(signs[k] == '+' ? 1.0 : -1.0);
+      addInput("u" + std::to_string(k + 1));
+    }
+    addOutput("y");
+  }
+
+  void inferWidths(Widths& w) override { broadcastWidths(w, where_); }
+
+  void output(const StepContext&) override {
+    double* y = outData(0);
+    const int n = outputWidth(0), m = static_cast<int>(sign_.size());
+    for (int i = 0; i < n; ++i) {
+      double acc = 0.0;
+      for (int k = 0; k < m; ++k) acc += sign_[k] * inData(k)[inputWidth(k) == 1 ? 0 : i];
+      y[i] = acc;
+    }
+  }
+
+ private:
+  Location where_;
+  std::vector<double> sign_;
+};
+
+}  // namespace
+
+void registerSum(Registry& registry) {
+  BlockTypeInfo info;
+  info.type = "Sum";
+  info.category = "math";
+  info.doc = "Adds and subtracts its inputs elementwise: one input u1..un per character of signs "
+             "('+' or '-'). Inputs have one common width, or width 1 (a scalar added to every "
+             "element).";
+  info.params = {param("signs", ParamKind::String, "++", "", "one '+' or '-' per input, e.g. \"+-\"")};
+  info.inputs = {{"u1..un", -1, "one input per sign"}};
+  info.outputs = {{"y", -1, "signed sum (width of the widest input)"}};
+  info.sample_time = SampleTimeRule::Inherited;
+  info.feedthrough = "y from every input";
+  info.states = "none";
+  info.example = {{"id", "err"}, {"type", "Sum"}, {"params", {{"signs", "+-"}}}};
+  info.create = [](const Params& p) { return std::make_unique<Sum>(p); };
+  registry.add(std::move(info));
+}
+
+}  // namespace superblock::stdblocks

@@ -1,0 +1,17 @@
+file(GLOB SUPERBLOCK_CORE_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
+add_library(superblock_core SHARED ${SUPERBLOCK_CORE_SOURCES})
+add_library(Superblock::core ALIAS superblock_core)
+set_target_properties(superblock_core PROPERTIES OUTPUT_NAME superblock EXPORT_NAME core
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+target_include_directories(superblock_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(superblock_core
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Qt6::Core
+  PRIVATE Boost::headers muparser::muparser)
+target_compile_definitions(superblock_core PRIVATE
+  SUPERBLOCK_PLUGIN_RELDIR="${SUPERBLOCK_PLUGIN_RELDIR}")
+install(TARGETS superblock_core EXPORT SuperblockTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/superblock DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

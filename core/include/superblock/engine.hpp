@@ -1,0 +1,56 @@
+// Compile a loaded diagram into a flat execution plan, and run it.
+//
+//   Registry registry;            loadPlugins(registry, pluginSearchPath({}));
+//   DiagramNode d = loadDiagram("diagram.json", registry, options);
+//   std::unique_ptr<Model> m = compile(d, registry);
+//   RunResult r = simulate(*m);   writeRun(outDir, d, *m, r, registry);
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "superblock/diagram.hpp"
+#include "superblock/error.hpp"
+
+namespace superblock {
+
+class Model;  // defined in superblock/model.hpp
+class Registry;
+
+// Flatten the hierarchy, create the blocks, wire and check ports, infer widths and sample times,
+// order by feedthrough (algebraic loops are Error(AlgebraicLoop) naming every block in the loop)
+// and allocate all signal and state storage. Throws Error.
+std::unique_ptr<Model> compile(const DiagramNode& root, const Registry& registry);
+
+struct RunResult {
+  bool complete = false;            // reached t_final
+  std::optional<Error> error;       // why it stopped early
+  double t_end = 0.0;               // last time computed
+  std::vector<std::string> columns; // "time", then one per logged element: name or name[i]
+  std::vector<std::string> groups;  // per column, the log entry's group ("" if none)
+  std::vector<double> samples;      // row-major, columns.size() values per row
+  nlohmann::json metrics = nlohmann::json::object();  // {"block/path": {...}}
+  double wall_time_s = 0.0;
+  std::size_t rows() const { return columns.empty() ? 0 : samples.size() / columns.size(); }
+};
+
+// Run the model from t=0 to the diagram's t_final. Never throws for run-time failures: they end
+// the run with complete == false and error set, keeping every sample computed so far.
+RunResult simulate(Model& model);
+
+// Write DIR/signals.csv and DIR/run.json (creating DIR). Throws Error(Io).
+void writeRun(const std::filesystem::path& dir, const DiagramNode& diagram, const Model& model,
+              const RunResult& result, const Registry& registry,
+              const std::vector<std::string>& command_line = {});
+
+// Canonical SHA-256 of a JSON document (as dumped with sorted keys), hex.
+std::string jsonHash(const nlohmann::json& doc);
+
+inline constexpr const char* kEngineVersion = "0.1.0";
+
+}  // namespace superblock

@@ -1,0 +1,157 @@
+// simulate(): the step loop. For n = 0..N at t = n*h: outputs in order, a finiteness check of
+// every signal, the log row, then (before N) update() and the integration of X over [t, t+h].
+// Every run-time failure ends the run with an Error in the result; rows computed so far are kept,
+// and finish() and metrics() always run.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "simulate_internal.hpp"
+#include "superblock/engine.hpp"
+
+namespace superblock {
+
+namespace {
+
+Location blockAt(const Model& m, int block, double t) {
+  Location l;
+  if (block >= 0) l = m.blocks()[block].where;
+  l.time = t;
+  return l;
+}
+
+// The Error a block's exception becomes.
+Error blockFailure(const Model& m, int block, double t, const std::exception& e) {
+  const Error* err = dynamic_cast<const Error*>(&e);
+  std::string msg = err ? err->message() : std::string(e.what());
+  if (block < 0) return Error(err ? err->code() : ErrorCode::Internal, blockAt(m, block, t), msg);
+  if (err && err->code() == ErrorCode::Numerical)
+    return Error(ErrorCode::Numerical, blockAt(m, block, t), msg);
+  const ModelBlock& b = m.blocks()[block];
+  if (!err) msg = "block type '" + b.type + "' threw: " + msg;
+  return Error(ErrorCode::BlockFailure, blockAt(m, block, t), msg);
+}
+
+// The first non-finite signal element, as an Error naming its block and port; nullopt if none.
+std::optional<Error> checkFinite(const Model& m, double t) {
+  const std::vector<double>& s = m.signalBuffer();
+  std::size_t bad = 0;
+  for (; bad < s.size(); ++bad)
+    if (!std::isfinite(s[bad])) break;
+  if (bad == s.size()) return std::nullopt;
+  for (const ModelSignal& sig : m.signalList()) {
+    if (bad < sig.offset || bad >= sig.offset + static_cast<std::size_t>(sig.width)) continue;
+    const ModelBlock& b = m.blocks()[sig.block];
+    const std::string port = b.block->outputs()[sig.port].name;
+    const char* what = std::isnan(s[bad]) ? "NaN" : "Inf";
+    std::string elem = sig.width > 1 ? "element " + std::to_string(bad - sig.offset) + " of " : "";
+    char when[48];
+    std::snprintf(when, sizeof when, "%.12g", t);
+    return Error(ErrorCode::Numerical, blockAt(m, sig.block, t),
+                 elem + "output '" + port + "' of block '" + b.path + "' (" + b.type + ") is " +
+                     what + " at t=" + when + " s");
+  }
+  return Error(ErrorCode::Internal, blockAt(m, -1, t), "non-finite value outside every signal");
+}
+
+}  // namespace
+
+RunResult simulate(Model& m) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  RunResult r;
+
+  // ---- everything allocated before t = 0 ----
+  const std::vector<LogColumn>& cols = m.logColumns();
+  const std::size_t ncol = cols.size() + 1;
+  r.columns.reserve(ncol);
+  r.groups.reserve(ncol);
+  r.columns.push_back("time");
+  r.groups.push_back("");
+  std::vector<std::size_t> offsets;
+  offsets.reserve(cols.size());
+  for (const LogColumn& c : cols) {
+    r.columns.push_back(c.name);
+    r.groups.push_back(c.group);
+    offsets.push_back(c.offset);
+  }
+  const std::int64_t N = m.finalTick();
+  const std::int64_t every = m.logTicks();
+  const std::size_t rows = static_cast<std::size_t>(N / every + 1);
+  r.samples.assign(rows * ncol, 0.0);
+  std::size_t logged = 0;
+
+  const double h = m.baseStep();
+  const std::vector<double>& sig = m.signalBuffer();
+  const bool integrate = !m.continuousStates().empty();
+  std::unique_ptr<Integrator> integrator = makeIntegrator(m);
+
+  double t_end = 0.0;
+  std::int64_t n = 0;
+  double t = 0.0;
+  bool in_stage = false;
+  try {
+    m.initialize();
+    for (n = 0;; ++n) {
+      t = static_cast<double>(n) * h;
+      in_stage = false;
+      const StepContext ctx{t, true, n};
+      m.outputs(ctx);
+      if (std::optional<Error> bad = checkFinite(m, t)) {
+        r.error = std::move(bad);
+        break;
+      }
+      t_end = t;
+      if (n % every == 0) {
+        double* row = r.samples.data() + logged * ncol;
+        row[0] = t;
+        for (std::size_t c = 0; c < offsets.size(); ++c) row[c + 1] = sig[offsets[c]];
+        ++logged;
+      }
+      if (n == N) break;
+      m.updates(ctx);
+      if (integrate) {
+        in_stage = true;
+        integrator->advance(t, h, n);
+      }
+    }
+  } catch (const std::exception& e) {
+    const double when = in_stage ? integrator->stageTime() : t;
+    r.error = blockFailure(m, integrator->failed() ? -1 : m.currentBlock(), when, e);
+  } catch (...) {
+    r.error = Error(ErrorCode::BlockFailure, blockAt(m, m.currentBlock(), t),
+                    "threw an exception that is not a std::exception");
+  }
+  r.samples.resize(logged * ncol);
+  r.t_end = t_end;
+
+  // ---- after the run: always ----
+  const StepContext last{t_end, true, static_cast<std::int64_t>(std::llround(t_end / h))};
+  for (int i : m.order()) {
+    const ModelBlock& b = m.blocks()[i];
+    try {
+      b.block->finish(last);
+    } catch (const std::exception& e) {
+      if (!r.error) r.error = blockFailure(m, i, t_end, e);
+    } catch (...) {
+      if (!r.error)
+        r.error = Error(ErrorCode::BlockFailure, blockAt(m, i, t_end), "finish() threw");
+    }
+  }
+  for (const ModelBlock& b : m.blocks()) {
+    try {
+      nlohmann::json j = b.block->metrics();
+      if (!j.is_null()) r.metrics[b.path] = std::move(j);
+    } catch (const std::exception& e) {
+      r.metrics[b.path] = {{"error", std::string("metrics() threw: ") + e.what()}};
+    } catch (...) {
+      r.metrics[b.path] = {{"error", "metrics() threw"}};
+    }
+  }
+  r.complete = !r.error.has_value();
+  r.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return r;
+}
+
+}  // namespace superblock

@@ -1,0 +1,74 @@
+// The execution passes of a compiled Model: what one major step or one solver stage calls.
+// These walk precomputed index lists only: no lookups, no allocation.
+#include <algorithm>
+
+#include "superblock/model.hpp"
+
+namespace superblock {
+
+int Model::findBlock(const std::string& path) const {
+  auto it = block_index_.find(path);
+  return it == block_index_.end() ? -1 : it->second;
+}
+
+int Model::findSignal(const std::string& name) const {
+  auto it = signal_index_.find(name);
+  return it == signal_index_.end() ? -1 : it->second;
+}
+
+void Model::initialize() {
+  std::fill(signals_.begin(), signals_.end(), 0.0);
+  std::fill(x_.begin(), x_.end(), 0.0);
+  std::fill(dx_.begin(), dx_.end(), 0.0);
+  std::fill(xd_.begin(), xd_.end(), 0.0);
+  current_ = -1;
+  for (int i : order_) {
+    ModelBlock& b = blocks_[i];
+    current_ = i;
+    InitContext ctx{b.path, b.sample_time, sim_.step, sim_.t_final, b.seed};
+    try {
+      b.block->initialize(ctx);
+    } catch (const Error& e) {
+      const Location& l = e.where();
+      if (l.file.empty() && l.pointer.empty() && l.block_path.empty())
+        throw Error(e.code(), b.where, "initialize: " + e.message());
+      throw;
+    } catch (const std::exception& e) {
+      throw Error(ErrorCode::BlockFailure, b.where, std::string("initialize: ") + e.what());
+    }
+  }
+}
+
+void Model::outputs(const StepContext& ctx) {
+  if (ctx.major) {
+    for (int i : major_list_) {
+      ModelBlock& b = blocks_[i];
+      if (!b.hits(ctx.tick)) continue;
+      current_ = i;
+      b.block->output(ctx);
+    }
+  } else {
+    for (int i : minor_list_) {
+      current_ = i;
+      blocks_[i].block->output(ctx);
+    }
+  }
+}
+
+void Model::updates(const StepContext& ctx) {
+  for (int i : update_list_) {
+    ModelBlock& b = blocks_[i];
+    if (!b.hits(ctx.tick)) continue;
+    current_ = i;
+    b.block->update(ctx);
+  }
+}
+
+void Model::derivatives(const StepContext& ctx) {
+  for (int i : deriv_list_) {
+    current_ = i;
+    blocks_[i].block->derivatives(ctx);
+  }
+}
+
+}  // namespace superblock

@@ -1,0 +1,119 @@
+// Integrators over one major step, on Boost.Odeint. The odeint state is a copy of X: the system
+// function copies each stage state into X, runs the Continuous blocks' output() (minor) and
+// derivatives(), and copies dX out. X itself is the committed state a block may change in
+// update() (clamping), so it is copied in at the start of every step.
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <boost/numeric/odeint/stepper/controlled_runge_kutta.hpp>
+#include <boost/numeric/odeint/stepper/euler.hpp>
+#include <boost/numeric/odeint/stepper/runge_kutta4.hpp>
+#include <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp>
+
+#include "simulate_internal.hpp"
+
+namespace superblock {
+
+namespace {
+
+namespace odeint = boost::numeric::odeint;
+using State = std::vector<double>;
+
+// The odeint system; copied by value into every odeint call, so it only holds pointers.
+struct Stages {
+  Model* model;
+  std::int64_t tick;
+  double* stage_t;
+  void operator()(const State& x, State& dxdt, double t) const {
+    *stage_t = t;
+    std::copy(x.begin(), x.end(), model->continuousStates().begin());
+    const StepContext ctx{t, false, tick};
+    model->outputs(ctx);
+    model->derivatives(ctx);
+    const std::vector<double>& dx = model->stateDerivatives();
+    std::copy(dx.begin(), dx.end(), dxdt.begin());
+  }
+};
+
+template <class Stepper>
+class FixedStep final : public Integrator {
+ public:
+  explicit FixedStep(Model& m) : m_(m), xs_(m.continuousStates()) { stepper_.adjust_size(xs_); }
+  void advance(double t, double h, std::int64_t tick) override {
+    std::vector<double>& x = m_.continuousStates();
+    std::copy(x.begin(), x.end(), xs_.begin());
+    stepper_.do_step(Stages{&m_, tick, &stage_t_}, xs_, t, h);
+    std::copy(xs_.begin(), xs_.end(), x.begin());
+  }
+
+ private:
+  Model& m_;
+  State xs_;
+  Stepper stepper_;
+};
+
+class Dopri5 final : public Integrator {
+  using Stepper = odeint::runge_kutta_dopri5<State>;
+  using Controlled = odeint::controlled_runge_kutta<Stepper>;
+  using Checker = odeint::default_error_checker<double, odeint::range_algebra,
+                                                odeint::default_operations>;
+
+ public:
+  explicit Dopri5(Model& m)
+      : m_(m),
+        xs_(m.continuousStates()),
+        stepper_(Checker(m.simulation().atol, m.simulation().rtol)),
+        dt_(m.simulation().step) {
+    stepper_.adjust_size(xs_);
+    stepper_.stepper().adjust_size(xs_);
+  }
+
+  void advance(double t, double h, std::int64_t tick) override {
+    std::vector<double>& x = m_.continuousStates();
+    std::copy(x.begin(), x.end(), xs_.begin());
+    // Inputs held from discrete blocks and X may have changed at the major step: the FSAL
+    // derivative of the previous interval is stale.
+    stepper_.reset();
+    const Stages sys{&m_, tick, &stage_t_};
+    const double t1 = t + h;
+    double tt = t;
+    int rejected = 0;
+    while (t1 - tt > 1e-12 * h) {
+      const double remaining = t1 - tt;
+      const bool clamped = dt_ >= remaining;
+      double dt = clamped ? remaining : dt_;
+      if (stepper_.try_step(sys, xs_, tt, dt) == odeint::success) {
+        rejected = 0;
+        // A step shortened to land on t1 says nothing against the natural step size.
+        dt_ = clamped ? std::max(dt_, dt) : dt;
+      } else {
+        dt_ = dt;
+        if (++rejected > 500 || !(dt_ > 1e-14 * h)) {
+          failed_ = true;
+          throw Error(ErrorCode::Numerical, {},
+                      "dopri5 cannot meet rtol/atol: the step size fell to " +
+                          std::to_string(dt_) + " s");
+        }
+      }
+    }
+    std::copy(xs_.begin(), xs_.end(), x.begin());
+  }
+
+ private:
+  Model& m_;
+  State xs_;
+  Controlled stepper_;
+  double dt_;  // the step size the controller suggests
+};
+
+}  // namespace
+
+std::unique_ptr<Integrator> makeIntegrator(Model& model) {
+  const std::string& name = model.simulation().solver;
+  if (name == "euler") return std::make_unique<FixedStep<odeint::euler<State>>>(model);
+  if (name == "dopri5") return std::make_unique<Dopri5>(model);
+  return std::make_unique<FixedStep<odeint::runge_kutta4<State>>>(model);
+}
+
+}  // namespace superblock

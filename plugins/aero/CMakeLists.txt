@@ -1,0 +1,13 @@
+# The aero plugin: the AFTI/F-16 half of the thesis system (gain scheduler, time-varying airframe,
+# actuator rate canceller and monitor, flight-condition data file reader).
+superblock_add_plugin(superblock_aero
+  METADATA aero_plugin.json
+  SOURCES
+    aero_plugin.cpp
+    aero_util.cpp
+    flight_data.cpp
+    gain_scheduler.cpp
+    time_varying_state_space.cpp
+    rate_canceller.cpp
+    actuator_monitor.cpp)
+install(TARGETS superblock_aero LIBRARY DESTINATION ${SUPERBLOCK_PLUGIN_INSTALL_DIR})

@@ -1,0 +1,139 @@
+// ActuatorMonitor: end-of-run statistics of a control surface for the thesis' actuator checks
+// ("the control surface deflections are checked for possible reaching of position and/or rate
+// limits", section 4.3.4): peak position and rate, and the time spent at a position limit and
+// moving at the rate limit.
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "aero_blocks.hpp"
+#include "aero_util.hpp"
+
+namespace superblock::aero {
+namespace {
+
+class ActuatorMonitor final : public Block {
+ public:
+  explicit ActuatorMonitor(const Params& p)
+      : rate_limit_in_(p.vector("rate_limit")),
+        pos_tol_(p.scalar("position_tolerance")),
+        rate_tol_(p.scalar("rate_tolerance")),
+        where_(p.blockLocation()) {
+    for (Eigen::Index i = 0; i < rate_limit_in_.size(); ++i)
+      if (!(rate_limit_in_(i) > 0.0))
+        p.fail("rate_limit", "rate_limit must be > 0, got " + num(rate_limit_in_(i)));
+    if (!(pos_tol_ >= 0.0)) p.fail("position_tolerance", "must be >= 0");
+    if (!(rate_tol_ >= 0.0)) p.fail("rate_tolerance", "must be >= 0");
+    fixed_ = rate_limit_in_.size() > 1 ? static_cast<int>(rate_limit_in_.size()) : -1;
+    addInput("position", -1, "surface position");
+    addInput("rate", -1, "surface rate (zero while stopped at a position limit)");
+    addInput("upper", -1, "upper position limit");
+    addInput("lower", -1, "lower position limit");
+  }
+
+  void inferWidths(Widths& w) override {
+    int n = fixed_;
+    for (int i = 0; i < 4 && n < 0; ++i) n = w.in(i);
+    if (n < 0) return;
+    const char* names[] = {"position", "rate", "upper", "lower"};
+    for (int i = 0; i < 4; ++i)
+      requireIn(w, i, n, where_, names[i], "one element per surface (rate_limit has " +
+                                               std::to_string(rate_limit_in_.size()) + ")");
+  }
+
+  bool feedthrough(int, int) const override { return false; }
+
+  void initialize(const InitContext&) override {
+    n_ = inputWidth(0);
+    rate_limit_ = rate_limit_in_.size() == 1 ? Eigen::VectorXd::Constant(n_, rate_limit_in_(0))
+                                             : rate_limit_in_;
+    max_abs_pos_ = max_abs_rate_ = Eigen::VectorXd::Zero(n_);
+    max_pos_ = Eigen::VectorXd::Constant(n_, -HUGE_VAL);
+    min_pos_ = Eigen::VectorXd::Constant(n_, HUGE_VAL);
+    time_pos_ = time_rate_ = Eigen::VectorXd::Zero(n_);
+    at_pos_ = at_rate_ = Eigen::VectorXi::Zero(n_);
+    started_ = false;
+  }
+
+  void output(const StepContext&) override {}
+
+  // Left-rectangle accounting over the major steps: the state seen at t_k counts for [t_k, t_k+1).
+  void update(const StepContext& ctx) override {
+    const double* pos = inData(0);
+    const double* rate = inData(1);
+    const double* up = inData(2);
+    const double* lo = inData(3);
+    const double dt = started_ ? ctx.t - t_prev_ : 0.0;
+    for (int i = 0; i < n_; ++i) {
+      time_pos_(i) += at_pos_(i) * dt;
+      time_rate_(i) += at_rate_(i) * dt;
+      max_abs_pos_(i) = std::max(max_abs_pos_(i), std::abs(pos[i]));
+      max_abs_rate_(i) = std::max(max_abs_rate_(i), std::abs(rate[i]));
+      max_pos_(i) = std::max(max_pos_(i), pos[i]);
+      min_pos_(i) = std::min(min_pos_(i), pos[i]);
+      at_pos_(i) = pos[i] >= up[i] - pos_tol_ || pos[i] <= lo[i] + pos_tol_;
+      at_rate_(i) = std::abs(rate[i]) >= rate_limit_(i) * (1.0 - rate_tol_);
+    }
+    t_prev_ = ctx.t;
+    started_ = true;
+  }
+
+  nlohmann::json metrics() const override {
+    if (!started_) return nullptr;
+    return {{"max_abs_position", perElement(max_abs_pos_)},
+            {"max_position", perElement(max_pos_)},
+            {"min_position", perElement(min_pos_)},
+            {"max_abs_rate", perElement(max_abs_rate_)},
+            {"time_at_position_limit", perElement(time_pos_)},
+            {"time_at_rate_limit", perElement(time_rate_)}};
+  }
+
+ private:
+  Eigen::VectorXd rate_limit_in_, rate_limit_;
+  double pos_tol_, rate_tol_;
+  Location where_;
+  int fixed_ = -1, n_ = 0;
+  Eigen::VectorXd max_abs_pos_, max_abs_rate_, max_pos_, min_pos_, time_pos_, time_rate_;
+  Eigen::VectorXi at_pos_, at_rate_;
+  double t_prev_ = 0.0;
+  bool started_ = false;
+};
+
+}  // namespace
+
+void registerActuatorMonitor(Registry& registry) {
+  BlockTypeInfo info;
+  info.type = "ActuatorMonitor";
+  info.category = "aero";
+  info.doc =
+      "Watches a control surface (a sink): records the peak |position| and |rate| and the time "
+      "spent at a position limit (position within position_tolerance of upper or lower, or "
+      "beyond) and at the rate limit (|rate| >= rate_limit * (1 - rate_tolerance)) over the "
+      "major steps, for the thesis' surface checks (section 4.3.4, Table 4-1). Feed it the "
+      "surface rate after the rate canceller, so a surface stopped at a position limit is not "
+      "counted as rate limited.";
+  info.params = {
+      param("rate_limit", ParamKind::Vector, nullptr, "deg/s", "rate limit (scalar or per element)"),
+      param("position_tolerance", ParamKind::Scalar, 1e-6, "deg", "distance from a limit counted as at the limit"),
+      param("rate_tolerance", ParamKind::Scalar, 1e-9, "", "relative tolerance on the rate limit"),
+  };
+  info.inputs = {{"position", -1, "surface position"},
+                 {"rate", -1, "surface rate"},
+                 {"upper", -1, "upper position limit"},
+                 {"lower", -1, "lower position limit"}};
+  info.sample_time = SampleTimeRule::Inherited;
+  info.feedthrough = "none (no outputs)";
+  info.states = "none";
+  info.metrics = {
+      {"max_abs_position", "peak |position| (deg)"},
+      {"max_position", "largest position (deg)"},
+      {"min_position", "smallest position (deg)"},
+      {"max_abs_rate", "peak |rate| (deg/s)"},
+      {"time_at_position_limit", "time at a position limit (s)"},
+      {"time_at_rate_limit", "time moving at the rate limit (s)"}};
+  info.example = {{"id", "monitor"}, {"type", "ActuatorMonitor"}, {"params", {{"rate_limit", 90}}}};
+  info.create = [](const Params& p) { return std::make_unique<ActuatorMonitor>(p); };
+  registry.add(std::move(info));
+}
+
+}  // namespace superblock::aero

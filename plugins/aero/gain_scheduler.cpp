@@ -1,0 +1,170 @@
+// GainScheduler (Figures 4-3, 4-4): a vector of parameters (a matrix flattened row-major) that
+// follows a schedule of flight conditions in time -- steps (the thesis switches Mach 0.9 to
+// Mach 0.3 at t = 6 s) and linear ramps between conditions (slow parameter change).
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "aero_blocks.hpp"
+#include "aero_util.hpp"
+#include "flight_data.hpp"
+
+namespace superblock::aero {
+namespace {
+
+struct Segment {
+  double t_start, t_end;
+  Eigen::Index from, to;
+};
+
+class GainScheduler final : public Block {
+ public:
+  explicit GainScheduler(const Params& p) {
+    const bool has_file = p.given("file"), has_values = p.given("values");
+    if (has_file == has_values)
+      p.failBlock(has_file ? "give either file (with quantity) or values, not both"
+                           : "GainScheduler needs file (a flight data file) with quantity, or values "
+                             "(one row of parameters per condition)");
+    if (has_file) {
+      const std::string& q = p.string("quantity");
+      const auto& names = flightQuantities();
+      if (std::find(names.begin(), names.end(), q) == names.end()) {
+        std::string list;
+        for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+        p.fail("quantity", "quantity is '" + q + "'; expected one of " + list);
+      }
+      const double T = p.scalar("T");
+      if (q == "H" && !(T > 0.0)) p.fail("T", "T must be > 0 for quantity H, got " + num(T));
+      const FlightData data = readFlightData(p.string("file"), p.blockLocation().block_path);
+      values_ = quantityTable(data, q, T);
+    } else {
+      if (p.given("quantity")) p.fail("quantity", "quantity applies to file, not to values");
+      values_ = p.matrix("values");
+      if (values_.size() == 0) p.fail("values", "values is empty; give one row per condition");
+      if (!values_.allFinite()) p.fail("values", "values must be finite");
+    }
+    const Eigen::Index n_cond = values_.rows();
+    const long initial = p.integer("initial");
+    if (initial < 0 || initial >= n_cond)
+      p.fail("initial", "initial condition " + std::to_string(initial) + " is out of range 0.." +
+                            std::to_string(n_cond - 1));
+    initial_ = initial;
+
+    if (p.given("schedule")) {
+      const Eigen::MatrixXd s = p.matrix("schedule");
+      if (s.cols() != 4)
+        p.fail("schedule", "schedule is " + std::to_string(s.rows()) + "x" + std::to_string(s.cols()) +
+                               "; expected rows [t_start, t_end, from, to]");
+      Eigen::Index current = initial_;
+      double last_end = -1e300;
+      for (Eigen::Index r = 0; r < s.rows(); ++r) {
+        const std::string row = "row " + std::to_string(r) + ": ";
+        Segment g{s(r, 0), s(r, 1), 0, 0};
+        if (!std::isfinite(g.t_start) || !std::isfinite(g.t_end) || g.t_end < g.t_start)
+          p.fail("schedule", row + "need finite t_start <= t_end, got [" + num(g.t_start) + ", " +
+                                 num(g.t_end) + "]");
+        if (g.t_start < last_end)
+          p.fail("schedule", row + "starts at " + num(g.t_start) +
+                                 " s, before the previous row ends at " + num(last_end) + " s");
+        for (int k : {2, 3}) {
+          const double c = s(r, k);
+          if (c != std::floor(c) || c < 0 || c >= static_cast<double>(n_cond))
+            p.fail("schedule", row + (k == 2 ? "from" : "to") + " = " + num(c) +
+                                   " is not a condition index 0.." + std::to_string(n_cond - 1));
+        }
+        g.from = static_cast<Eigen::Index>(s(r, 2));
+        g.to = static_cast<Eigen::Index>(s(r, 3));
+        if (g.from != current)
+          p.fail("schedule", row + "starts from condition " + std::to_string(g.from) +
+                                 " but the condition before it is " + std::to_string(current));
+        current = g.to;
+        last_end = g.t_end;
+        segments_.push_back(g);
+      }
+    }
+    addOutput("y", static_cast<int>(values_.cols()), "the scheduled parameters, row-major");
+    addOutput("condition", 1, "the condition index, fractional during a ramp");
+  }
+
+  void initialize(const InitContext& ctx) override {
+    cursor_ = 0;
+    h_ = ctx.base_step;
+  }
+
+  void output(const StepContext& ctx) override {
+    // A segment starts at the first major step at or after t_start: solver stages belong to the
+    // step that begins at tick * h, so a step change acts like a zero-order hold -- the whole
+    // step after the change has the new parameters, none of the step before. Ramps then follow
+    // the stage time. The cursor counts the started segments (time moves mostly forward).
+    const double t_ref = static_cast<double>(ctx.tick) * h_ + 1e-6 * h_;
+    const double t = ctx.t;
+    const Eigen::Index n = static_cast<Eigen::Index>(segments_.size());
+    while (cursor_ < n && segments_[cursor_].t_start <= t_ref) ++cursor_;
+    while (cursor_ > 0 && segments_[cursor_ - 1].t_start > t_ref) --cursor_;
+    Eigen::Index from = initial_, to = initial_;
+    double lambda = 0.0;
+    if (cursor_ > 0) {
+      const Segment& g = segments_[cursor_ - 1];
+      from = g.from;
+      to = g.to;
+      lambda = (g.t_end <= g.t_start || t >= g.t_end)
+                   ? 1.0
+                   : std::clamp((t - g.t_start) / (g.t_end - g.t_start), 0.0, 1.0);
+    }
+    double* y = outData(0);
+    for (Eigen::Index j = 0; j < values_.cols(); ++j)
+      y[j] = values_(from, j) + lambda * (values_(to, j) - values_(from, j));
+    outData(1)[0] = static_cast<double>(from) + lambda * static_cast<double>(to - from);
+  }
+
+ private:
+  Eigen::MatrixXd values_;  // one row per condition
+  std::vector<Segment> segments_;
+  Eigen::Index initial_ = 0;
+  Eigen::Index cursor_ = 0;  // number of segments started
+  double h_ = 0.0;           // base step (s)
+};
+
+}  // namespace
+
+void registerGainScheduler(Registry& registry) {
+  BlockTypeInfo info;
+  info.type = "GainScheduler";
+  info.category = "aero";
+  info.doc =
+      "Gain scheduler (thesis Figures 4-3, 4-4): outputs the parameters of the current flight "
+      "condition, flattened row-major. The conditions are the rows of `values`, or come from a "
+      "flight data file (`file`, e.g. diagrams/thesis/data/afti_f16.json) as `quantity`: A (4x4 "
+      "airframe matrix of eq 4-1 from the primed derivatives), B (4x2), H (2x2 step-response "
+      "matrix H(T) = C Psi of eq 2-45 for sample period T), pos_upper / pos_lower / rate_limit "
+      "(Table 4-1, elevator and flaperon, deg and deg/s relative to trim), trim_surfaces. The "
+      "schedule rows [t_start, t_end, from, to] move from condition `from` to `to`: a step when "
+      "t_end = t_start (the new condition holds from t_start on), a linear ramp of the parameters "
+      "otherwise. A row takes effect at the first major step at or after t_start, for the whole step that follows (none of the step before). Before the first row the condition is `initial`; each row must start from the "
+      "condition the previous one ended in. A schedule past the end of the run means no change.";
+  info.params = {
+      param("file", ParamKind::Path, "none", "", "flight data file (JSON); exclusive with values"),
+      param("quantity", ParamKind::String, "", "",
+            "with file: A, B, H, pos_upper, pos_lower, rate_limit or trim_surfaces"),
+      param("T", ParamKind::Scalar, 0.01, "s", "sample period for quantity H"),
+      param("values", ParamKind::Matrix, 0.0, "", "one row of parameters per condition; exclusive with file"),
+      param("schedule", ParamKind::Matrix, 0.0, "s, s, -, -",
+            "optional rows [t_start, t_end, from, to]; condition indices count from 0"),
+      param("initial", ParamKind::Integer, 0, "", "condition index before the first schedule row"),
+  };
+  info.outputs = {{"y", -1, "scheduled parameters (width = values columns, or 16/8/4/2 by quantity)"},
+                  {"condition", 1, "current condition index (fractional during a ramp)"}};
+  info.sample_time = SampleTimeRule::Source;
+  info.feedthrough = "none (no inputs)";
+  info.states = "none";
+  info.example = {{"id", "sched_A"},
+                  {"type", "GainScheduler"},
+                  {"params",
+                   {{"file", "data/afti_f16.json"},
+                    {"quantity", "A"},
+                    {"schedule", nlohmann::json::parse("[[6, 6, 0, 1]]")}}}};
+  info.create = [](const Params& p) { return std::make_unique<GainScheduler>(p); };
+  registry.add(std::move(info));
+}
+
+}  // namespace superblock::aero

@@ -1,0 +1,105 @@
+// TimeVaryingStateSpace (the A/C of Figure 4-2, eq 4-1 and 4-3): dx/dt = A(t) x + B(t) u,
+// y = C x, with A and B arriving as signals (row-major) from a gain scheduler and C constant.
+#include <string>
+
+#include "aero_blocks.hpp"
+#include "aero_util.hpp"
+
+namespace superblock::aero {
+namespace {
+
+using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+class TimeVaryingStateSpace final : public Block {
+ public:
+  explicit TimeVaryingStateSpace(const Params& p)
+      : C_(p.matrix("C")), where_(p.blockLocation()) {
+    n_ = static_cast<int>(C_.cols());
+    if (C_.size() == 0) p.fail("C", "C is empty; give the output matrix (rows = outputs, columns = states)");
+    if (!C_.allFinite()) p.fail("C", "C must be finite");
+    const Eigen::VectorXd x0 = p.vector("x0");
+    if (x0.size() != 1 && x0.size() != n_)
+      p.fail("x0", "x0 has " + std::to_string(x0.size()) + " elements; C has " + std::to_string(n_) +
+                       " columns (states): give a scalar or one value per state");
+    x0_ = x0.size() == 1 ? Eigen::VectorXd::Constant(n_, x0(0)) : x0;
+    addInput("u", -1, "inputs (m)");
+    addInput("A", n_ * n_, "state matrix, row-major (n*n)");
+    addInput("B", -1, "input matrix, row-major (n*m)");
+    addOutput("y", static_cast<int>(C_.rows()), "outputs C x");
+    addOutput("x", n_, "states");
+  }
+
+  void inferWidths(Widths& w) override {
+    Block::inferWidths(w);
+    if (w.in(0) >= 0) {
+      m_ = w.in(0);
+      requireIn(w, 2, n_ * m_, where_, "B",
+                "B is n x m row-major with n = " + std::to_string(n_) + " states and m = " +
+                    std::to_string(m_) + " inputs");
+    } else if (w.in(2) >= 0) {
+      if (w.in(2) % n_ != 0)
+        throw Error(ErrorCode::Width, where_,
+                    "input 'B' has width " + std::to_string(w.in(2)) + ", not a multiple of the " +
+                        std::to_string(n_) + " states");
+      m_ = w.in(2) / n_;
+      requireIn(w, 0, m_, where_, "u", "B has " + std::to_string(m_) + " columns");
+    }
+  }
+
+  bool feedthrough(int, int) const override { return false; }
+  int continuousStates() const override { return n_; }
+
+  void initialize(const InitContext&) override { x() = x0_; }
+
+  void output(const StepContext&) override {
+    auto y = out(0);
+    y.noalias() = C_ * x();
+    out(1) = x();
+  }
+
+  void derivatives(const StepContext&) override {
+    const Eigen::Map<const RowMajor> A(inData(1), n_, n_);
+    const Eigen::Map<const RowMajor> B(inData(2), n_, m_);
+    auto d = dx();
+    d.noalias() = A * x();
+    d.noalias() += B * in(0);
+  }
+
+ private:
+  Eigen::MatrixXd C_;
+  Eigen::VectorXd x0_;
+  Location where_;
+  int n_ = 0, m_ = 0;
+};
+
+}  // namespace
+
+void registerTimeVaryingStateSpace(Registry& registry) {
+  BlockTypeInfo info;
+  info.type = "TimeVaryingStateSpace";
+  info.category = "aero";
+  info.doc =
+      "Linear state-space system whose A and B matrices are input signals (row-major), e.g. from "
+      "a GainScheduler: dx/dt = A(t) x + B(t) u, y = C x, x(0) = x0. This is the thesis A/C "
+      "(Figure 4-2, eq 4-1) with state (theta, u, alpha, q) in (deg, ft/s, deg, deg/s), inputs "
+      "(elevator, flaperon) in deg and C = [[1,0,-1,0],[0,0,0,1]] giving gamma = theta - alpha and "
+      "q (eq 4-3). The number of states n is the number of columns of C; m follows from u or B.";
+  info.params = {
+      param("C", ParamKind::Matrix, nullptr, "", "constant output matrix (outputs x states)"),
+      param("x0", ParamKind::Vector, 0.0, "", "initial state (scalar or one per state)"),
+  };
+  info.inputs = {{"u", -1, "inputs (m)"},
+                 {"A", -1, "state matrix, row-major (n*n)"},
+                 {"B", -1, "input matrix, row-major (n*m)"}};
+  info.outputs = {{"y", -1, "C x (rows of C)"}, {"x", -1, "the state vector (n)"}};
+  info.sample_time = SampleTimeRule::Continuous;
+  info.feedthrough = "none (y = C x)";
+  info.states = "continuous: n = columns of C";
+  info.example = {{"id", "airframe"},
+                  {"type", "TimeVaryingStateSpace"},
+                  {"params", {{"C", nlohmann::json::parse("[[1, 0, -1, 0], [0, 0, 0, 1]]")}}}};
+  info.create = [](const Params& p) { return std::make_unique<TimeVaryingStateSpace>(p); };
+  registry.add(std::move(info));
+}
+
+}  // namespace superblock::aero

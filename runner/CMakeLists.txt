@@ -1,0 +1,3 @@
+add_executable(superblock main.cpp cli_common.cpp cmd_run.cpp cmd_check.cpp cmd_blocks.cpp)
+target_link_libraries(superblock PRIVATE superblock_core Qt6::Core)
+install(TARGETS superblock RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,84 @@
+#include "cli_common.hpp"
+
+#include <charconv>
+#include <iostream>
+
+#include "superblock/error.hpp"
+#include "superblock/plugin_loader.hpp"
+
+namespace superblock::cli {
+
+void addPluginOptions(QCommandLineParser& parser) {
+  parser.addOption({"plugin-path", "Also load the block plugins in <dir> (repeatable).", "dir"});
+}
+
+void addDiagramOptions(QCommandLineParser& parser) {
+  parser.addOption({"set", "Override the top-level diagram variable VAR (repeatable).", "VAR=VALUE"});
+  parser.addOption({"t-final", "End time in seconds, overriding simulation.t_final.", "S"});
+  parser.addOption({"seed", "Run seed, overriding simulation.seed.", "N"});
+}
+
+bool parse(QCommandLineParser& parser, const QStringList& args, int& exit_code) {
+  parser.addHelpOption();
+  if (!parser.parse(args)) {
+    std::cerr << "superblock: error: " << parser.errorText().toStdString() << "\n"
+              << parser.helpText().toStdString();
+    exit_code = kExitInvalid;
+    return false;
+  }
+  if (parser.isSet("help")) {
+    std::cout << parser.helpText().toStdString();
+    exit_code = kExitOk;
+    return false;
+  }
+  return true;
+}
+
+void loadAllPlugins(Registry& registry, const QCommandLineParser& parser) {
+  std::vector<std::string> paths;
+  if (parser.optionNames().contains("plugin-path"))
+    for (const QString& p : parser.values("plugin-path")) paths.push_back(p.toStdString());
+  loadPlugins(registry, pluginSearchPath(paths));
+}
+
+LoadOptions diagramOptions(const QCommandLineParser& parser) {
+  LoadOptions options;
+  for (const QString& s : parser.values("set")) {
+    const std::string text = s.toStdString();
+    const auto eq = text.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw Error(ErrorCode::Usage, {}, "--set expects VAR=VALUE, got '" + text + "'");
+    options.set[text.substr(0, eq)] = text.substr(eq + 1);
+  }
+  if (parser.isSet("t-final")) {
+    bool ok = false;
+    const double t = parser.value("t-final").toDouble(&ok);
+    if (!ok || !(t > 0.0))
+      throw Error(ErrorCode::Usage, {}, "--t-final expects a positive number of seconds, got '" +
+                                            parser.value("t-final").toStdString() + "'");
+    options.t_final = t;
+  }
+  if (parser.isSet("seed")) {
+    const std::string text = parser.value("seed").toStdString();
+    std::uint64_t seed = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), seed);
+    if (ec != std::errc() || end != text.data() + text.size())
+      throw Error(ErrorCode::Usage, {}, "--seed expects a non-negative integer, got '" + text + "'");
+    options.seed = seed;
+  }
+  return options;
+}
+
+int guarded(const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const Error& e) {
+    std::cerr << "superblock: error: " << e.what() << "\n";
+    return e.exitCode();
+  } catch (const std::exception& e) {
+    std::cerr << "superblock: internal error: " << e.what() << "\n";
+    return kExitRunFailed;
+  }
+}
+
+}  // namespace superblock::cli

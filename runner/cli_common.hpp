@@ -1,0 +1,40 @@
+// Shared pieces of the superblock subcommands: common options, plugin loading, error reporting.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <QCommandLineParser>
+#include <QStringList>
+
+#include "superblock/diagram.hpp"
+#include "superblock/registry.hpp"
+
+namespace superblock::cli {
+
+// Exit codes: 0 done, 1 the run failed, 2 invalid input or usage.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitRunFailed = 1;
+inline constexpr int kExitInvalid = 2;
+
+// Adds --plugin-path (repeatable) to a parser.
+void addPluginOptions(QCommandLineParser& parser);
+// Adds --set VAR=VALUE (repeatable), --t-final S and --seed N.
+void addDiagramOptions(QCommandLineParser& parser);
+
+// Parses `args` (args[0] is "superblock <command>"); on error or --help prints and returns false,
+// setting exit_code.
+bool parse(QCommandLineParser& parser, const QStringList& args, int& exit_code);
+
+// Loads every plugin from the search path built from --plugin-path.
+void loadAllPlugins(Registry& registry, const QCommandLineParser& parser);
+// LoadOptions from --set, --t-final and --seed. Throws Error(Usage) on malformed values.
+LoadOptions diagramOptions(const QCommandLineParser& parser);
+
+// Runs `body`, turning superblock::Error and other exceptions into a message on stderr and an exit
+// code (Error::exitCode(), or 1 for an unexpected exception).
+int guarded(const std::function<int()>& body);
+
+}  // namespace superblock::cli

@@ -1,0 +1,59 @@
+#include <filesystem>
+#include <iostream>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "superblock/engine.hpp"
+#include "superblock/model.hpp"
+
+namespace superblock::cli {
+
+int runCommand(const QStringList& args) {
+  QCommandLineParser parser;
+  parser.setApplicationDescription("Simulate DIAGRAM and write DIR/signals.csv and DIR/run.json.");
+  parser.addPositionalArgument("DIAGRAM", "Diagram file (format superblock/1).");
+  addDiagramOptions(parser);
+  addPluginOptions(parser);
+  parser.addOption({"out", "Output folder (default: out/<diagram name>).", "DIR"});
+  parser.addOption({"quiet", "Print nothing but errors."});
+  int code = kExitOk;
+  if (!parse(parser, args, code)) return code;
+
+  return guarded([&]() -> int {
+    if (parser.positionalArguments().size() != 1)
+      throw Error(ErrorCode::Usage, {}, "run expects exactly one DIAGRAM argument");
+    const std::filesystem::path file = parser.positionalArguments().at(0).toStdString();
+    const std::filesystem::path out =
+        parser.isSet("out") ? std::filesystem::path(parser.value("out").toStdString())
+                            : std::filesystem::path("out") / file.stem();
+    const LoadOptions options = diagramOptions(parser);
+
+    Registry registry;
+    loadAllPlugins(registry, parser);
+    const DiagramNode diagram = loadDiagram(file, registry, options);
+    std::unique_ptr<Model> model = compile(diagram, registry);
+    const RunResult result = simulate(*model);
+
+    std::vector<std::string> command_line;
+    for (const QString& a : args) command_line.push_back(a.toStdString());
+    writeRun(out, diagram, *model, result, registry, command_line);
+
+    if (!parser.isSet("quiet")) {
+      std::cout << (diagram.name.empty() ? file.stem().string() : diagram.name) << ": "
+                << (result.complete ? "complete" : "INCOMPLETE") << ", t_end = " << result.t_end
+                << " s, " << result.rows() << " rows, " << result.wall_time_s << " s wall -> "
+                << out.string() << "\n";
+      for (const auto& [path, metrics] : result.metrics.items())
+        std::cout << "  " << path << ": " << metrics.dump() << "\n";
+    }
+    if (!result.complete) {
+      std::cerr << "superblock: error: " << (result.error ? result.error->what() : "run stopped early")
+                << "\n  (the samples computed so far are in " << (out / "signals.csv").string()
+                << ", marked incomplete in run.json)\n";
+      return result.error ? result.error->exitCode() : kExitRunFailed;
+    }
+    return kExitOk;
+  });
+}
+
+}  // namespace superblock::cli

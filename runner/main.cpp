@@ -1,0 +1,59 @@
+// superblock: the headless command-line front end.
+#include <iostream>
+#include <map>
+#include <string>
+
+#include <QCoreApplication>
+
+#include "commands.hpp"
+#include "superblock/engine.hpp"
+
+namespace {
+
+const char* kUsage =
+    "usage: superblock <command> [options]\n"
+    "\n"
+    "commands:\n"
+    "  run DIAGRAM     simulate a diagram, writing DIR/signals.csv and DIR/run.json\n"
+    "  check DIAGRAM   load, check and compile a diagram without running it\n"
+    "  blocks          list the loaded block types (--json for full metadata)\n"
+    "\n"
+    "Run 'superblock <command> --help' for the options of a command.\n"
+    "Exit codes: 0 done, 1 the run failed, 2 invalid input.\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  QCoreApplication app(argc, argv);
+  QCoreApplication::setApplicationName("superblock");
+  QCoreApplication::setApplicationVersion(superblock::kEngineVersion);
+
+  const QStringList all = QCoreApplication::arguments();
+  if (all.size() < 2) {
+    std::cerr << kUsage;
+    return 2;
+  }
+  const QString command = all.at(1);
+  if (command == "--help" || command == "-h" || command == "help") {
+    std::cout << kUsage;
+    return 0;
+  }
+  if (command == "--version") {
+    std::cout << "superblock " << superblock::kEngineVersion << "\n";
+    return 0;
+  }
+  using Command = int (*)(const QStringList&);
+  const std::map<QString, Command> commands = {
+      {"run", superblock::cli::runCommand},
+      {"check", superblock::cli::checkCommand},
+      {"blocks", superblock::cli::blocksCommand},
+  };
+  const auto it = commands.find(command);
+  if (it == commands.end()) {
+    std::cerr << "superblock: error: unknown command '" << command.toStdString() << "'\n\n" << kUsage;
+    return 2;
+  }
+  QStringList args = all.mid(1);
+  args[0] = "superblock " + command;
+  return it->second(args);
+}

@@ -1,0 +1,28 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# superblock_add_test(<name> SOURCES <src>... [LIBS <lib>...] [PLUGINS <target>...] [PROPERTIES <ctest props>...])
+# One executable per test file group, so one broken area does not hide the others. Test
+# executables land in the build's bin/ folder and find the build plugins like the CLI does.
+function(superblock_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;PLUGINS;PROPERTIES" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE superblock_core GTest::gtest GTest::gtest_main ${ARG_LIBS})
+  target_compile_definitions(${name} PRIVATE
+    SUPERBLOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SUPERBLOCK_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    SUPERBLOCK_PLUGIN_DIR="${SUPERBLOCK_PLUGIN_OUTPUT_DIR}"
+    SUPERBLOCK_CLI="$<TARGET_FILE:superblock>")
+  if(ARG_PLUGINS)
+    add_dependencies(${name} ${ARG_PLUGINS})
+  endif()
+  gtest_discover_tests(${name} WORKING_DIRECTORY "${PROJECT_BINARY_DIR}" DISCOVERY_TIMEOUT 60
+    PROPERTIES ${ARG_PROPERTIES})
+endfunction()
+
+file(GLOB _areas LIST_DIRECTORIES true "${CMAKE_CURRENT_SOURCE_DIR}/*")
+foreach(area IN LISTS _areas)
+  if(IS_DIRECTORY "${area}" AND EXISTS "${area}/CMakeLists.txt")
+    add_subdirectory("${area}")
+  endif()
+endforeach()

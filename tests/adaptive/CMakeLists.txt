@@ -1,0 +1,5 @@
+superblock_add_test(test_adaptive_lti SOURCES test_lti.cpp alloc_counter.cpp)
+superblock_add_test(test_adaptive_kernels
+  SOURCES test_hagglund.cpp test_conditioning.cpp test_porter_pi.cpp test_performance_index.cpp
+          test_identifier.cpp alloc_counter.cpp
+  LIBS superblock_adaptive_kernels)

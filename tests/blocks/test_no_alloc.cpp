@@ -1,0 +1,138 @@
+// The step loop of every standard block allocates nothing: the Model passes that simulate() runs
+// (outputs, updates, solver-stage outputs, derivatives) are driven here with operator new counted.
+#include <atomic>
+#include <cstdlib>
+#include <new>
+#include <set>
+#include <cmath>
+
+#include "blocks_support.hpp"
+#include "superblock/model.hpp"
+
+namespace {
+std::atomic<bool> g_counting{false};
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+void* operator new(std::size_t n) {
+  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) { return operator new(n); }
+void* operator new(std::size_t n, std::align_val_t a) {
+  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
+  const std::size_t al = static_cast<std::size_t>(a);
+  if (void* p = std::aligned_alloc(al, (n + al - 1) / al * al)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n, std::align_val_t a) { return operator new(n, a); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+
+namespace blocks_test {
+namespace {
+
+struct Counting {
+  Counting() {
+    g_allocations = 0;
+    g_counting = true;
+  }
+  ~Counting() { g_counting = false; }
+  long count() const { return g_allocations.load(); }
+};
+
+// Every block type of the std plugin, in one diagram with vector signals, limits that engage,
+// table segments that are crossed and several rates.
+json everyBlock(const std::filesystem::path& csv) {
+  json blocks = json::parse(R"([
+    {"id": "c", "type": "Constant", "params": {"value": [1, 2, 3]}},
+    {"id": "st", "type": "Step", "params": {"time": 0.3, "after": [1, -1, 2]}},
+    {"id": "w", "type": "Sine", "params": {"amplitude": 2, "frequency": 10}},
+    {"id": "tab", "type": "Table", "params": {"points": [[0, 0, 1], [0.2, 1, 0], [0.5, -1, 2], [1, 0, 0]]}},
+    {"id": "tabh", "type": "Table", "params": {"interpolation": "hold"}},
+    {"id": "noise", "type": "WhiteNoise", "sample_time": 0.01, "params": {"stddev": [1, 2, 3]}},
+    {"id": "sum", "type": "Sum", "params": {"signs": "+-+"}},
+    {"id": "prod", "type": "Product", "params": {"ops": "*/"}},
+    {"id": "gs", "type": "Gain", "params": {"K": 0.5}},
+    {"id": "gm", "type": "Gain", "params": {"K": [[1, 0, 1], [0, 1, 0]]}},
+    {"id": "mux", "type": "Mux", "params": {"widths": [2, -1]}},
+    {"id": "demux", "type": "Demux", "params": {"widths": [1, -1]}},
+    {"id": "int", "type": "Integrator", "params": {"lower": -0.1, "upper": 0.2}},
+    {"id": "ss", "type": "StateSpace", "params": {"A": [[0, 1], [-16, -5.6]], "B": [[0, 0], [16, 1]], "C": [[1, 0]], "D": [[0, 1]]}},
+    {"id": "tf", "type": "TransferFunction", "params": {"num": [1, 2], "den": [1, 3, 2]}},
+    {"id": "dss", "type": "DiscreteStateSpace", "sample_time": 0.02, "params": {"A": [[0.9, 0.1], [0, 0.8]], "B": [[1], [1]], "C": [[1, 1]], "D": 0.5}},
+    {"id": "ud", "type": "UnitDelay", "sample_time": [0.05, 0.01]},
+    {"id": "zoh", "type": "ZeroOrderHold", "sample_time": 0.03},
+    {"id": "sat", "type": "Saturation", "params": {"lower": [-0.5, 0, -1], "upper": 0.5}},
+    {"id": "rl", "type": "RateLimiter", "params": {"rising": 3, "falling": [1, 2, 4]}},
+    {"id": "sw", "type": "Switch", "params": {"threshold": 0.1}},
+    {"id": "term", "type": "Terminator"}
+  ])");
+  blocks[4]["params"]["file"] = csv.string();
+  const json conns = json::parse(R"([
+    ["c.y", "sum.u1"], ["noise.y", "sum.u2"], ["st.y", "sum.u3"],
+    ["sum.y", "prod.u1"], ["c.y", "prod.u2"],
+    ["prod.y", "gs.u"], ["gs.y", "gm.u"],
+    ["gm.y", "mux.u1"], ["w.y", "mux.u2"],
+    ["mux.y", "demux.u"],
+    ["demux.y1", "int.u"], ["tab.y", "ss.u"], ["w.y", "tf.u"], ["tf.y", "dss.u"],
+    ["sum.y", "ud.u"], ["ud.y", "zoh.u"], ["zoh.y", "sat.u"], ["sat.y", "rl.u"],
+    ["rl.y", "sw.u1"], ["tabh.y", "sw.control"], ["c.y", "sw.u2"],
+    ["sw.y", "term.u"]
+  ])");
+  return diagram(blocks, conns, json::array({"int.y", "ss.y", "dss.y", "sw.y", "demux.y2"}), 1.0, 1e-3);
+}
+
+TEST(NoAlloc, CounterSeesAllocationsInsideThePlugin) {
+  TempDir dir;
+  const auto csv = dir.write("h.csv", "0,-1\n0.4,1\n0.8,-1\n");
+  const superblock::DiagramNode d = superblock::loadDiagram(everyBlock(csv), "test.json", registry());
+  const superblock::BlockTypeInfo* gain = registry().find("Gain");
+  ASSERT_NE(gain, nullptr);
+  const superblock::Params& params = d.blocks.at(9).params;
+  Counting counting;
+  auto block = gain->create(params);  // constructs inside the plugin
+  EXPECT_GT(counting.count(), 0);
+}
+
+TEST(NoAlloc, EveryStandardBlockStepsWithoutAllocating) {
+  TempDir dir;
+  const auto csv = dir.write("h.csv", "0,-1\n0.4,1\n0.8,-1\n");
+  const superblock::DiagramNode d = superblock::loadDiagram(everyBlock(csv), "test.json", registry());
+  std::unique_ptr<superblock::Model> m = superblock::compile(d, registry());
+  std::set<std::string> types;
+  for (const auto& b : m->blocks()) types.insert(b.type);
+  for (const auto& t : registry().types())
+    if (registry().pluginOf(t) == "std") EXPECT_TRUE(types.count(t)) << t << " is not exercised";
+  m->initialize();
+  const double h = m->baseStep();
+  long allocations = 0;
+  {
+    Counting counting;
+    for (std::int64_t n = 0; n <= m->finalTick(); ++n) {
+      const double t = static_cast<double>(n) * h;
+      m->outputs({t, true, n});
+      m->updates({t, true, n});
+      for (double c : {0.5, 0.5, 1.0}) {  // the stages of rk4
+        m->outputs({t + c * h, false, n});
+        m->derivatives({t + c * h, false, n});
+      }
+    }
+    allocations = counting.count();
+  }
+  EXPECT_EQ(allocations, 0);
+  // The loop really ran the blocks: the step has switched.
+  const int sig = m->findSignal("st.y");
+  ASSERT_GE(sig, 0);
+  EXPECT_EQ(m->signalValue(sig)(1), -1.0);
+}
+
+}  // namespace
+}  // namespace blocks_test
