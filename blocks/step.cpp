@@ -13,7 +13,11 @@ class Step final : public Block {
     after_ = broadcast(p.vector("after"), n);
     addOutput("y", n);
   }
-  void output(const StepContext& ctx) override { out(0) = ctx.t >= time_ ? after_ : before_; }
+  // Evaluated at major steps only and held through the solver stages, so that a step on the grid
+  // switches exactly between two steps instead of leaking into the stages of the step before it.
+  void output(const StepContext& ctx) override {
+    if (ctx.major) out(0) = ctx.t >= time_ ? after_ : before_;
+  }
 
  private:
   double time_;
@@ -28,8 +32,9 @@ void registerStep(Registry& registry) {
   info.category = "sources";
   info.doc = "A step from `before` to `after` at t = `time`. before and after are scalars or "
              "vectors of one length (a scalar is repeated); the output width is that length. "
-             "Continuous unless a sample_time is given. The solver does not locate the step: put "
-             "`time` on the base-step grid for an exact switch.";
+             "Continuous unless a sample_time is given. The output changes at major steps only (held "
+             "through the solver stages), so a `time` on the base-step grid switches exactly; off "
+             "the grid the switch happens at the next major step.";
   info.params = {
       param("time", ParamKind::Scalar, 1.0, "s", "switching time"),
       param("before", ParamKind::Vector, 0.0, "", "output for t < time (scalar or per element)"),

@@ -79,6 +79,7 @@ std::unique_ptr<Model> Compiler::run() {
   checkSimulation();
   levels_.clear();
   nodes_.clear();
+  exec_.clear();
   flatten(root_, -1, "");
   wire();
   inferWidths();

@@ -216,8 +216,8 @@ ParamValue evalParam(const ParamSpec& spec, const std::string& block_type, const
     }
     case ParamKind::Path: {
       const Text t = evalText(value, env, dir, where, what);
-      if (t.text.empty()) throw Error(ErrorCode::ParamValue, where, what + " is an empty path");
-      out.text = resolvePath(t);
+      // Empty means "no file" (an optional Path); the block decides whether that is allowed.
+      out.text = t.text.empty() ? std::string() : resolvePath(t);
       return out;
     }
   }

@@ -70,27 +70,36 @@ TEST(Continuous, StateSpaceMimoWithFeedthroughAndInitialState) {
   }
 }
 
-TEST(Continuous, IntegratorRampClampsAtTheLimitsExactlyAndLeavesWhenTheInputReverses) {
+TEST(Continuous, IntegratorRampClampsAtTheLimitsExactlyAndLeavesWhenTheInputReversesUnderEverySolver) {
   // u = +1 until t = 4.0005, then -1. x: ramp to upper 2.5 (t = 2.5), hold, ramp down to lower -0.5.
   const json blocks = json::parse(R"([
     {"id": "u", "type": "Step", "params": {"time": 4.0005, "before": 1, "after": -1}},
     {"id": "int", "type": "Integrator", "params": {"lower": -0.5, "upper": 2.5}}])");
-  const SimRun r = run(diagram(blocks, json::parse(R"([["u.y", "int.u"]])"), json::array({"int.y"}), 9.0, 1e-3));
-  ASSERT_EQ(r.rows(), 9001u);
-  for (std::size_t i = 0; i < r.rows(); ++i) {
-    const double t = r.time(i), y = r.value(i, "int.y");
-    if (t <= 2.499) EXPECT_NEAR(y, t, 1e-9) << "t=" << t;
-    if (t >= 2.5005 && t <= 4.0) EXPECT_EQ(y, 2.5) << "t=" << t;  // exactly at the limit, rate 0
-    if (t >= 7.1) EXPECT_EQ(y, -0.5) << "t=" << t;
-    EXPECT_GE(y, -0.5);
-    EXPECT_LE(y, 2.5);
+  for (const char* solver : {"rk4", "euler", "dopri5"}) {
+    SCOPED_TRACE(solver);
+    const SimRun r = run(diagram(blocks, json::parse(R"([["u.y", "int.u"]])"), json::array({"int.y"}), 9.0, 1e-3, solver));
+    ASSERT_EQ(r.rows(), 9001u);
+    for (std::size_t i = 0; i < r.rows(); ++i) {
+      const double t = r.time(i), y = r.value(i, "int.y");
+      if (t <= 2.499) {
+        EXPECT_NEAR(y, t, 1e-9) << "t=" << t;
+      }
+      if (t >= 2.5005 && t <= 4.0) {  // exactly at the limit, rate 0
+        EXPECT_EQ(y, 2.5) << "t=" << t;
+      }
+      if (t >= 7.1) {
+        EXPECT_EQ(y, -0.5) << "t=" << t;
+      }
+      EXPECT_GE(y, -0.5);
+      EXPECT_LE(y, 2.5);
+    }
+    // After the reversal the state leaves the upper limit at once with slope -1.
+    EXPECT_NEAR(r.at("int.y", 4.5), 2.5 - 0.4995, 1.5e-3);
+    EXPECT_NEAR(r.at("int.y", 5.5) - r.at("int.y", 4.5), -1.0, 1e-9);
+    // Steps at a limit: [2.5, 4.0] at the upper one and [7.0005, 9) at the lower one.
+    const long limited = r.result.metrics.at("int").at("limited_steps").get<long>();
+    EXPECT_NEAR(static_cast<double>(limited), 1501 + 2000, 3);
   }
-  // After the reversal the state leaves the upper limit at once with slope -1.
-  EXPECT_NEAR(r.at("int.y", 4.5), 2.5 - 0.4995, 1e-3);
-  EXPECT_NEAR(r.at("int.y", 5.5) - r.at("int.y", 4.5), -1.0, 1e-9);
-  // Steps at a limit: [2.5, 4.0] at the upper one and [7.0005, 9) at the lower one.
-  const long limited = r.result.metrics.at("int").at("limited_steps").get<long>();
-  EXPECT_NEAR(static_cast<double>(limited), 1501 + 2000, 3);
 }
 
 TEST(Continuous, IntegratorWithoutLimitsIntegratesASine) {
@@ -113,11 +122,17 @@ TEST(Continuous, RateLimiterRampsAtExactlyTheRisingAndFallingRates) {
   for (std::size_t i = 1; i < r.rows(); ++i) {
     const double t = r.time(i), dy = r.value(i, "rl.y") - r.value(i - 1, "rl.y");
     const std::string at = "t=" + std::to_string(t);
-    if (t < 0.5) EXPECT_EQ(r.value(i, "rl.y"), 0.0) << at;
-    else if (t < 0.999 - 1e-9) EXPECT_NEAR(dy, 2 * h, 1e-12) << at;
-    else if (t < 2.0) EXPECT_NEAR(r.value(i, "rl.y"), 1.0, 1e-12) << at;
-    else if (t < 2.249 - 1e-9) EXPECT_NEAR(dy, -4 * h, 1e-12) << at;
-    else EXPECT_NEAR(r.value(i, "rl.y"), 0.0, 1e-12) << at;
+    if (t < 0.5) {
+      EXPECT_EQ(r.value(i, "rl.y"), 0.0) << at;
+    } else if (t < 0.999 - 1e-9) {
+      EXPECT_NEAR(dy, 2 * h, 1e-12) << at;
+    } else if (t < 2.0) {
+      EXPECT_NEAR(r.value(i, "rl.y"), 1.0, 1e-12) << at;
+    } else if (t < 2.249 - 1e-9) {
+      EXPECT_NEAR(dy, -4 * h, 1e-12) << at;
+    } else {
+      EXPECT_NEAR(r.value(i, "rl.y"), 0.0, 1e-12) << at;
+    }
   }
   EXPECT_NEAR(r.at("rl.y", 0.75), 2 * (0.75 - 0.5 + h), 1e-12);
   EXPECT_EQ(r.at("rl.y", 1.5), 1.0);

@@ -110,7 +110,9 @@ TEST(NoAlloc, EveryStandardBlockStepsWithoutAllocating) {
   std::set<std::string> types;
   for (const auto& b : m->blocks()) types.insert(b.type);
   for (const auto& t : registry().types())
-    if (registry().pluginOf(t) == "std") EXPECT_TRUE(types.count(t)) << t << " is not exercised";
+    if (registry().pluginOf(t) == "std") {
+      EXPECT_TRUE(types.count(t)) << t << " is not exercised";
+    }
   m->initialize();
   const double h = m->baseStep();
   long allocations = 0;

@@ -155,7 +155,9 @@ TEST(Sources, WhiteNoisePerElementStddevAndHeldBetweenHits) {
   const SimRun r = run(noiseDiagram({{"stddev", json::array({0.5, 3.0})}, {"seed", 9}}, 0.05, 500.0));
   // Hits every 5 base steps: the value is held in between.
   for (std::size_t i = 0; i + 1 < r.rows(); ++i)
-    if ((i + 1) % 5 != 0) EXPECT_EQ(r.value(i, "n.y[1]"), r.value(i + 1, "n.y[1]")) << "row " << i;
+    if ((i + 1) % 5 != 0) {
+      EXPECT_EQ(r.value(i, "n.y[1]"), r.value(i + 1, "n.y[1]")) << "row " << i;
+    }
   std::vector<double> a, b;
   for (std::size_t i = 0; i < r.rows(); i += 5) {
     a.push_back(r.value(i, "n.y[0]"));

@@ -118,6 +118,10 @@ TEST(LoaderParams, PathIsRelativeToTheFileThatWroteIt) {
   DiagramNode abs = loadText(oneBlock(R"({"id": "k", "type": "Kinds", "params": {"p": "/abs/x.csv"}})"),
                              {}, "/project/diagrams/top.json");
   EXPECT_EQ(abs.blocks[0].params.string("p"), "/abs/x.csv");
+  // Empty stays empty ("no file"), not the diagram's directory.
+  DiagramNode none = loadText(oneBlock(R"({"id": "k", "type": "Kinds", "params": {"p": ""}})"),
+                              {}, "/project/diagrams/top.json");
+  EXPECT_EQ(none.blocks[0].params.string("p"), "");
 }
 
 TEST(LoaderParams, SampleTimeForms) {

@@ -4,6 +4,7 @@
 //   1. constructor (from the factory, with evaluated Params): declare ports with addInput/addOutput
 //   2. inferWidths(w)       repeatedly, until no port width changes; all widths known afterwards
 //   3. feedthrough(i, j), continuousStates(), discreteStates()   queried once, after widths
+//                           (inputWidth()/outputWidth() are valid from here on)
 //   4. initialize(ctx)      once before t=0: allocate everything, set x0 in x() and xd()
 //   5. step loop, at every major step t_n in order of the sorted diagram:
 //        output(ctx)        Continuous: every major and minor step; Discrete: at hits only;

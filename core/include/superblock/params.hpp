@@ -19,7 +19,7 @@ enum class ParamKind {
   Integer,  // a number or expression with an integral value
   Boolean,  // true/false, or a number/expression (0 is false)
   Vector,   // an array of numbers/expressions; a scalar is taken as a 1-vector
-  Matrix,   // an array of rows; a scalar is a 1x1 matrix; a flat array is an error
+  Matrix,   // an array of rows; a scalar is a 1x1 matrix; a flat array is a single row
   String,   // a string; an identifier naming a string variable resolves to that variable
   Path,     // a String naming a file, resolved relative to the file that wrote it
 };

@@ -65,6 +65,9 @@ class StepResponseIdentifier {
   const Eigen::MatrixXd& regressor() const { return Phi_; }
   const Eigen::VectorXd& target() const { return z_; }
   const Eigen::VectorXd& fixedPart() const { return omega_; }
+  // The difference equation the fixed part comes from: a_0..a_n and [B_1 ... B_n].
+  const Eigen::VectorXd& fixedDenominator() const { return fixed_a_; }
+  const Eigen::MatrixXd& fixedNumerators() const { return fixed_B_; }
 
  private:
   void refreshPlant(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::MatrixXd>& B);

@@ -1,0 +1,14 @@
+#include "adaptive_plugin.hpp"
+
+#include "superblock/error.hpp"
+
+namespace adaptive_blocks {
+
+void AdaptivePlugin::registerBlocks(superblock::Registry& registry) {
+  registerPorterPI(registry);
+  registerHagglund(registry);
+  registerPerformanceIndex(registry);
+}
+
+}  // namespace adaptive_blocks
+

@@ -1,0 +1,5 @@
+# Chapter V / Appendix D claims of the thesis, as runs of the scenarios through the CLI.
+superblock_add_test(test_thesis
+  SOURCES thesis_fixture.cpp test_command_maneuver.cpp
+  PLUGINS superblock_std superblock_aero)
+add_dependencies(test_thesis superblock)
