@@ -15,3 +15,8 @@ install(TARGETS superblock_core EXPORT SuperblockTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/superblock DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+# The analysis tools (linearize, analyze): a separate library on top of the core.
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/analysis/CMakeLists.txt")
+  add_subdirectory(analysis)
+endif()

@@ -2,12 +2,21 @@
 // "superblock <command>", and returns the process exit code.
 #pragma once
 
+#include <QCommandLineParser>
 #include <QStringList>
+
+#include "superblock/analysis/linearize.hpp"
 
 namespace superblock::cli {
 
 int runCommand(const QStringList& args);
 int checkCommand(const QStringList& args);
 int blocksCommand(const QStringList& args);
+int linearizeCommand(const QStringList& args);
+int analyzeCommand(const QStringList& args);
+
+// Options shared by linearize and analyze: --at, --block, --inputs, --outputs, --delta, --json.
+void addLinearizeOptions(QCommandLineParser& parser);
+analysis::LinearizeOptions linearizeOptions(const QCommandLineParser& parser);
 
 }  // namespace superblock::cli

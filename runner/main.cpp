@@ -17,6 +17,8 @@ const char* kUsage =
     "  run DIAGRAM     simulate a diagram, writing DIR/signals.csv and DIR/run.json\n"
     "  check DIAGRAM   load, check and compile a diagram without running it\n"
     "  blocks          list the loaded block types (--json for full metadata)\n"
+    "  linearize DIAGRAM  linear model of a diagram or block; sampled-data roots; --sweep\n"
+    "  analyze DIAGRAM --block PATH  ranks, zeros, ZOH model, H(T), difference equation\n"
     "\n"
     "Run 'superblock <command> --help' for the options of a command.\n"
     "Exit codes: 0 done, 1 the run failed, 2 invalid input.\n";
@@ -47,6 +49,8 @@ int main(int argc, char** argv) {
       {"run", superblock::cli::runCommand},
       {"check", superblock::cli::checkCommand},
       {"blocks", superblock::cli::blocksCommand},
+      {"linearize", superblock::cli::linearizeCommand},
+      {"analyze", superblock::cli::analyzeCommand},
   };
   const auto it = commands.find(command);
   if (it == commands.end()) {

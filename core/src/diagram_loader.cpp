@@ -119,15 +119,93 @@ class Loader {
       : registry_(registry), options_(options) {}
 
   DiagramNode loadTop(const Json& doc, const std::string& file) {
-    Source src{file, fs::path(file).parent_path(), "", ""};
+    const Source top{file, fs::path(file).parent_path(), "", ""};
+    Json effective = doc;
+    std::string effective_file = file;
+    std::vector<std::string> extended;  // files that extend, outermost first
+    std::vector<std::vector<VariableDef>> levels = resolveExtends(effective, effective_file, extended);
+
+    Source src{effective_file, fs::path(effective_file).parent_path(), "", ""};
     std::vector<ChainEntry> chain;
-    if (!file.empty()) chain.push_back({canonicalOf(file), file});
-    return load(doc, src, [&](const std::vector<VariableDef>& declared) {
-      return setOverrides(declared, src);
+    if (!effective_file.empty()) chain.push_back({canonicalOf(effective_file), effective_file});
+    DiagramNode node = load(effective, src, [&](const std::vector<VariableDef>& declared) {
+      std::vector<std::string> names;
+      for (const auto& d : declared) names.push_back(d.name);
+      std::vector<VariableDef> out;
+      // Innermost extension first, so the file the user named wins, and --set over all of them.
+      for (auto level = levels.rbegin(); level != levels.rend(); ++level)
+        for (const auto& def : *level) {
+          if (std::none_of(declared.begin(), declared.end(),
+                           [&](const VariableDef& d) { return d.name == def.name; }))
+            throw Error(ErrorCode::UnknownVariable, def.where,
+                        "variable '" + def.name + "' is not a variable of the extended diagram " +
+                            effective_file + didYouMean(def.name, names));
+          out.push_back(def);
+        }
+      for (auto& def : setOverrides(declared, extended.empty() ? src : top)) out.push_back(std::move(def));
+      return out;
     }, chain, true);
+    if (!extended.empty()) node.resolved["extended_by"] = extended;
+    return node;
   }
 
  private:
+  // "extends": BASE makes this document BASE with its variables and simulation keys overridden
+  // (and its name and description replaced). Replaces `doc`/`file` by the base, repeatedly for a
+  // chain, and returns each extending level's variable overrides, outermost first.
+  std::vector<std::vector<VariableDef>> resolveExtends(Json& doc, std::string& file,
+                                                       std::vector<std::string>& extended) const {
+    std::vector<std::vector<VariableDef>> levels;
+    std::vector<fs::path> seen;
+    while (doc.is_object() && doc.contains("extends")) {
+      const Location here{file, "", ""};
+      checkKeys(doc, {"$schema", "format", "extends", "name", "description", "variables", "simulation"},
+                here, "a diagram that extends another");
+      if (!doc.contains("format") || !doc["format"].is_string() || doc["format"].get<std::string>() != kFormat)
+        throw Error(doc.contains("format") ? ErrorCode::Format : ErrorCode::MissingKey,
+                    {file, doc.contains("format") ? "/format" : "", ""},
+                    std::string("expected \"format\": \"") + kFormat + "\"");
+      const Json& ext = doc["extends"];
+      if (!ext.is_string() || ext.get<std::string>().empty())
+        throw Error(ErrorCode::ParamKind, {file, "/extends", ""},
+                    "\"extends\" must name the base diagram file, got " + jsonTypeName(ext));
+      fs::path base = ext.get<std::string>();
+      if (base.is_relative()) base = fs::path(file).parent_path() / base;
+      const std::string base_display = base.lexically_normal().string();
+      if (!file.empty()) seen.push_back(canonicalOf(file));
+      if (std::find(seen.begin(), seen.end(), canonicalOf(base)) != seen.end())
+        throw Error(ErrorCode::Include, {file, "/extends", ""},
+                    "\"extends\" chain returns to " + base_display);
+      const auto text = detail::readTextFile(base);
+      if (!text)
+        throw Error(ErrorCode::Include, {file, "/extends", ""},
+                    "cannot read the extended diagram " + base_display);
+      Json base_doc = detail::parseJsonText(*text, base_display);
+      if (!base_doc.is_object())
+        throw Error(ErrorCode::ParamKind, {base_display, "", ""},
+                    "a diagram must be a JSON object, got " + jsonTypeName(base_doc));
+
+      levels.push_back(doc.contains("variables")
+                           ? detail::parseVariables(doc["variables"], here, "/variables",
+                                                    fs::path(file).parent_path())
+                           : std::vector<VariableDef>{});
+      for (const char* key : {"name", "description"})
+        if (doc.contains(key)) base_doc[key] = doc[key];
+      if (doc.contains("simulation")) {
+        if (!doc["simulation"].is_object())
+          throw Error(ErrorCode::ParamKind, {file, "/simulation", ""},
+                      "\"simulation\" must be an object, got " + jsonTypeName(doc["simulation"]));
+        if (!base_doc.contains("simulation")) base_doc["simulation"] = Json::object();
+        for (const auto& [key, value] : doc["simulation"].items()) base_doc["simulation"][key] = value;
+      }
+      extended.push_back(file);
+      doc = std::move(base_doc);
+      file = base_display;
+    }
+    return levels;
+  }
+
+ 
   // --set VAR=VALUE: a string variable takes the raw text (relative to the current directory);
   // a numeric one takes VALUE as JSON, else as an expression over the diagram's variables.
   std::vector<VariableDef> setOverrides(const std::vector<VariableDef>& declared,

@@ -1,6 +1,6 @@
 // The aero blocks allocate nothing in the step loop: the A/C (schedulers with a Mach 0.9 -> 0.3
 // step, time-varying airframe, actuators with R/CANC at their limits, monitors) driven through
-// major steps and RK4-like solver stages, with the loop counted by an interposed malloc.
+// major steps and solver stages (states advanced by Euler steps), with the loop counted by an interposed malloc.
 #include <gtest/gtest.h>
 
 #include "aero_fixture.hpp"
@@ -17,7 +17,7 @@ TEST(StepLoop, AcAllocatesNothingPerStep) {
       {"simulation", {{"t_final", 1.0}, {"step", 0.001}}},
       {"blocks",
        {{{"id", "cmd"}, {"type", "Table"},
-         {"params", {{"points", json::parse("[[0, 30, -30], [0.2, -30, 30]]")}, {"interpolation", "hold"}}}},
+         {"params", {{"points", json::parse("[[0, 30, -30], [0.35, -30, 30]]")}, {"interpolation", "hold"}}}},
         {{"id", "ac"}, {"type", "SuperBlock"}, {"diagram", "ac.json"}, {"params", {{"change_time", 0.1}, {"ramp_time", 0.05}}}}}},
       {"connections", aero_test::links({{"cmd.y", "ac.u"}})}};
   const superblock::DiagramNode node =
@@ -32,10 +32,13 @@ TEST(StepLoop, AcAllocatesNothingPerStep) {
       const double t = n * h;
       m->outputs({t, true, n});
       m->updates({t, true, n});
-      for (double c : {0.0, 0.5, 0.5, 1.0}) {  // the stage times of one RK4 step
+      for (double c : {0.5, 1.0, 0.0}) {  // solver stages; the last one is an Euler step
         m->outputs({t + c * h, false, n});
         m->derivatives({t + c * h, false, n});
       }
+      auto& x = m->continuousStates();
+      const auto& dx = m->stateDerivatives();
+      for (std::size_t i = 0; i < x.size(); ++i) x[i] += h * dx[i];
     }
     allocations = count.count();
   }

@@ -1,0 +1,28 @@
+// Section 5.3.5: identifying the whole parameter vector of the vector difference equation, for
+// the full (N = 4) and reduced (N = 3, 2) orders, "all of the tests resulted in unstable aircraft
+// responses": the estimates undergo large transients, the surfaces run into their rate and
+// position limits and control of the open-loop unstable airframe is lost.
+#include <gtest/gtest.h>
+
+#include "thesis_fixture.hpp"
+
+namespace {
+
+class FullIdentification : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(FullIdentification, GoesUnstable) {
+  const auto& r = thesis_test::scenario(GetParam());
+  // Either the run stops on a numerical failure or the response diverges from the command.
+  const bool stopped = !r.complete();
+  const double cmd = r.maxAbs("command[1]");
+  const double resp = r.maxAbs("response[1]");
+  EXPECT_TRUE(stopped || resp > 10.0 * cmd) << r.dir << ": max |q| " << resp << " vs command " << cmd;
+  const double at_limit = r.metrics("ac/elevator/monitor").at("time_at_position_limit").get<double>() +
+                          r.metrics("ac/flaperon/monitor").at("time_at_position_limit").get<double>();
+  EXPECT_GT(at_limit, 0.0) << "surfaces driven into their limits";
+}
+
+INSTANTIATE_TEST_SUITE_P(Section535, FullIdentification,
+                         ::testing::Values("full_id_order4", "full_id_order3", "full_id_order2"));
+
+}  // namespace
