@@ -1,0 +1,233 @@
+// The plugin's blocks and the thesis superblocks (ctrl.json, adapt2.json, pindx.json) through the
+// real loader, compiler and simulator, checked against the kernels run directly.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "adaptive/performance_index.hpp"
+#include "adaptive_loop.hpp"
+#include "superblock/diagram.hpp"
+#include "superblock/engine.hpp"
+#include "superblock/error.hpp"
+#include "superblock/lti.hpp"
+#include "superblock/plugin_loader.hpp"
+#include "superblock/registry.hpp"
+
+namespace {
+
+using nlohmann::json;
+
+const superblock::Registry& registry() {
+  static superblock::Registry* r = [] {
+    auto* reg = new superblock::Registry;
+    superblock::loadPlugin(*reg, SUPERBLOCK_PLUGIN_DIR "/libsuperblock_std.so");
+    superblock::loadPlugin(*reg, SUPERBLOCK_PLUGIN_DIR "/libsuperblock_adaptive.so");
+    return reg;
+  }();
+  return *r;
+}
+
+// A diagram placed (virtually) in diagrams/thesis/, so "ctrl.json" etc. resolve to the real files.
+std::filesystem::path thesisFile(const char* name) {
+  return std::filesystem::path(SUPERBLOCK_SOURCE_DIR) / "diagrams" / "thesis" / name;
+}
+
+json flat(const Eigen::MatrixXd& m) {
+  json a = json::array();
+  for (int r = 0; r < m.rows(); ++r)
+    for (int c = 0; c < m.cols(); ++c) a.push_back(m(r, c));
+  return a;
+}
+json rows(const Eigen::MatrixXd& m) {
+  json a = json::array();
+  for (int r = 0; r < m.rows(); ++r) {
+    json row = json::array();
+    for (int c = 0; c < m.cols(); ++c) row.push_back(m(r, c));
+    a.push_back(row);
+  }
+  return a;
+}
+
+// Mach 0.9 airframe (ZOH DiscreteStateSpace) under CTRL with ADAPT2's estimate, started from the
+// wrong (Mach 0.3) H0 so that the estimator must adapt; P INDX on reference and response.
+json adaptiveLoopDiagram(double t_final, double sf) {
+  const auto af = adaptive_test::airframe(adaptive_test::kMach09Derivatives);
+  const auto d = superblock::lti::c2d(af.A, af.B, 0.01);
+  json points = json::array();
+  for (int k = 0; k <= static_cast<int>(std::lround(t_final / 0.01)) + 1; ++k) {
+    const double t = k * 0.01;
+    const Eigen::Vector2d r = adaptive_test::AdaptiveLoop::reference(t);
+    points.push_back({t, r(0), r(1)});
+  }
+  return {
+      {"format", "superblock/1"},
+      {"name", "adaptive loop test"},
+      {"simulation", {{"t_final", t_final}, {"step", 0.01}, {"solver", "euler"}}},
+      {"blocks",
+       {{{"id", "ref"}, {"type", "Table"}, {"params", {{"points", points}}}},
+        {{"id", "plant"}, {"type", "DiscreteStateSpace"}, {"sample_time", 0.01},
+         {"params", {{"A", rows(d.Phi)}, {"B", rows(d.Psi)}, {"C", rows(af.C)}}}},
+        {{"id", "A"}, {"type", "Constant"}, {"params", {{"value", flat(af.A)}}}},
+        {{"id", "B"}, {"type", "Constant"}, {"params", {{"value", flat(af.B)}}}},
+        {{"id", "up"}, {"type", "Constant"}, {"params", {{"value", {1e9, 1e9}}}}},
+        {{"id", "lo"}, {"type", "Constant"}, {"params", {{"value", {-1e9, -1e9}}}}},
+        {{"id", "ctrl"}, {"type", "SuperBlock"}, {"diagram", "ctrl.json"}, {"sample_time", 0.01}},
+        {{"id", "adapt2"}, {"type", "SuperBlock"}, {"diagram", "adapt2.json"}, {"sample_time", 0.01},
+         {"params", {{"scale_factor", sf}, {"H0", json(adaptive_test::kMach03B1)}}}},
+        {{"id", "pindx"}, {"type", "SuperBlock"}, {"diagram", "pindx.json"}}}},
+      {"connections",
+       {{"ref.y", "ctrl.r"}, {"plant.y", "ctrl.y"}, {"adapt2.H", "ctrl.H"}, {"up.y", "ctrl.pos_upper"},
+        {"lo.y", "ctrl.pos_lower"}, {"ctrl.u", "plant.u"}, {"ctrl.u", "adapt2.u"}, {"plant.y", "adapt2.y"},
+        {"A.y", "adapt2.A"}, {"B.y", "adapt2.B"}, {"ref.y", "pindx.y_model"}, {"plant.y", "pindx.y_host"}}},
+      {"log",
+       {{{"signal", "adapt2.H"}, {"name", "H"}},
+        {{"signal", "adapt2.fault_r"}, {"name", "r"}},
+        {{"signal", "ref.y"}, {"name", "ref"}},
+        {{"signal", "plant.y"}, {"name", "y"}}}}};
+}
+
+superblock::RunResult run(const json& doc, const char* name = "test_loop.json") {
+  const superblock::DiagramNode d = superblock::loadDiagram(doc, thesisFile(name), registry());
+  auto model = superblock::compile(d, registry());
+  return superblock::simulate(*model);
+}
+
+int column(const superblock::RunResult& r, const std::string& name) {
+  for (std::size_t i = 0; i < r.columns.size(); ++i)
+    if (r.columns[i] == name) return static_cast<int>(i);
+  ADD_FAILURE() << "no column " << name;
+  return 0;
+}
+
+TEST(AdaptiveBlocks, ThesisSuperblocksReproduceTheKernelLoop) {
+  // The diagram (DEL U / DEL Y delay chains, feedthrough order CTRL after ADAPT) must give what
+  // the kernels give when called directly in the same order.
+  const double t_final = 8.0;
+  const auto res = run(adaptiveLoopDiagram(t_final, 100.0));
+  ASSERT_TRUE(res.complete) << (res.error ? res.error->what() : "");
+
+  adaptive_test::AdaptiveLoop loop;
+  loop.change_time = 1e9;
+  loop.t_final = t_final;
+  loop.id.scale_factor = 100.0;
+  loop.id.H0 = adaptive_test::b1Matrix(adaptive_test::kMach03B1);
+  const auto kernel = loop.run();
+
+  const json& m = res.metrics.at("adapt2/adapt");
+  for (int r = 0; r < 2; ++r)
+    for (int c = 0; c < 2; ++c)
+      EXPECT_NEAR(m["H"][r][c].get<double>(), kernel.H_final(r, c), 1e-9 * std::abs(kernel.H_final(r, c)));
+  // It adapted from the Mach 0.3 start to the Mach 0.9 plant, through the fault detector.
+  for (int k = 0; k < 4; ++k)
+    EXPECT_NEAR(m["H"][k / 2][k % 2].get<double>(), adaptive_test::kMach09B1[k], 1e-3 * std::abs(adaptive_test::kMach09B1[k]));
+  EXPECT_NEAR(m["first_fault_time"].get<double>(), kernel.first_fault_time, 1e-9);
+  EXPECT_EQ(m["health"]["skipped_updates"].get<int>(), 0);
+
+  // H is H0 until switch-on (2 s), in the logged signal.
+  const int h0 = column(res, "H[0]"), t = column(res, "time");
+  const std::size_t ncol = res.columns.size();
+  for (std::size_t row = 0; row < res.rows(); ++row) {
+    if (res.samples[row * ncol + t] > 1.995) break;
+    ASSERT_EQ(res.samples[row * ncol + h0], adaptive_test::kMach03B1[0]);
+  }
+  // CTRL accepted every estimate.
+  EXPECT_EQ(res.metrics.at("ctrl/law")["gain_rejections"].get<int>(), 0);
+
+  // P INDX against the kernel on the logged reference and response.
+  adaptive::PerformanceIndex p(2);
+  const int ref = column(res, "ref[0]"), y = column(res, "y[0]");
+  for (std::size_t row = 0; row < res.rows(); ++row) {
+    const double* s = &res.samples[row * ncol];
+    p.step(s[t], Eigen::Vector2d(s[ref], s[ref + 1]), Eigen::Vector2d(s[y], s[y + 1]));
+  }
+  const json& pm = res.metrics.at("pindx/pindx");
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_NEAR(pm["error"][i].get<double>(), p.error()(i), 1e-12);
+    EXPECT_NEAR(pm["limit"][i].get<double>(), p.limit()(i), 1e-12);
+    EXPECT_EQ(pm["met"][i].get<bool>(), p.met(i));
+  }
+}
+
+json adaptWithDelays(int delays, json hagglund_params) {
+  json blocks = {{{"id", "u"}, {"type", "Constant"}, {"params", {{"value", {0.1, 0.2}}}}},
+                 {{"id", "y"}, {"type", "Constant"}, {"params", {{"value", {0.0, 0.0}}}}},
+                 {{"id", "A"}, {"type", "Constant"}, {"params", {{"value", json(std::vector<double>(16, 0.0))}}}},
+                 {{"id", "B"}, {"type", "Constant"}, {"params", {{"value", json(std::vector<double>(8, 1.0))}}}},
+                 {{"id", "ud"}, {"type", "Mux"}, {"params", {{"widths", json(std::vector<int>(delays, 2))}}}},
+                 {{"id", "yd"}, {"type", "Mux"}, {"params", {{"widths", json(std::vector<int>(delays, 2))}}}},
+                 {{"id", "adapt"}, {"type", "Hagglund"}, {"sample_time", 0.01}, {"params", hagglund_params}}};
+  json conns = {{"u.y", "adapt.y"}, {"ud.y", "adapt.u_del"}, {"yd.y", "adapt.y_del"}, {"A.y", "adapt.A"}, {"B.y", "adapt.B"}};
+  for (int j = 1; j <= delays; ++j) {
+    conns.push_back({"u.y", "ud.u" + std::to_string(j)});
+    conns.push_back({"y.y", "yd.u" + std::to_string(j)});
+  }
+  return {{"format", "superblock/1"}, {"name", "adapt"}, {"simulation", {{"t_final", 0.05}, {"step", 0.01}}},
+          {"blocks", blocks}, {"connections", conns}};
+}
+
+std::string failure(const json& doc, superblock::ErrorCode* code = nullptr) {
+  try {
+    run(doc, "bad.json");
+  } catch (const superblock::Error& e) {
+    if (code) *code = e.code();
+    return e.what();
+  }
+  return "";
+}
+
+TEST(AdaptiveBlocks, ErrorsNameTheParameterOrPort) {
+  superblock::ErrorCode code{};
+  // Too few delayed samples for order 4.
+  std::string msg = failure(adaptWithDelays(3, json::object()), &code);
+  EXPECT_EQ(code, superblock::ErrorCode::Width) << msg;
+  EXPECT_NE(msg.find("u_del"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("adapt"), std::string::npos) << msg;
+  // A kernel-side check lands on the parameter's JSON pointer.
+  msg = failure(adaptWithDelays(5, {{"a", -1.0}}), &code);
+  EXPECT_EQ(code, superblock::ErrorCode::ParamValue) << msg;
+  EXPECT_NE(msg.find("/params/a"), std::string::npos) << msg;
+  msg = failure(adaptWithDelays(5, {{"order", 3}}), &code);
+  EXPECT_NE(msg.find("/params/order"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("full-order"), std::string::npos) << msg;
+  msg = failure(adaptWithDelays(5, {{"mode", "partial"}}), &code);
+  EXPECT_NE(msg.find("mode"), std::string::npos) << msg;
+  msg = failure(adaptWithDelays(5, {{"H0", {1.0, 2.0, 3.0}}}), &code);
+  EXPECT_NE(msg.find("/params/H0"), std::string::npos) << msg;
+  // The same diagram with five delays runs, and the metrics are there.
+  const auto ok = run(adaptWithDelays(5, json::object()), "ok.json");
+  EXPECT_TRUE(ok.complete);
+  EXPECT_TRUE(ok.metrics.at("adapt")["first_fault_time"].is_null());
+  // A singular initial H on PorterPI.
+  json pi = {{"format", "superblock/1"},
+             {"name", "pi"},
+             {"simulation", {{"t_final", 0.02}, {"step", 0.01}}},
+             {"blocks",
+              {{{"id", "c2"}, {"type", "Constant"}, {"params", {{"value", {0.0, 0.0}}}}},
+               {{"id", "c4"}, {"type", "Constant"}, {"params", {{"value", {1.0, 2.0, 2.0, 4.0}}}}},
+               {{"id", "law"}, {"type", "PorterPI"}, {"sample_time", 0.01}, {"params", {{"H0", {1.0, 2.0, 2.0, 4.0}}}}}}},
+             {"connections", {{"c2.y", "law.e"}, {"c4.y", "law.H"}, {"c2.y", "law.pos_upper"}, {"c2.y", "law.pos_lower"}}}};
+  msg = failure(pi, &code);
+  EXPECT_EQ(code, superblock::ErrorCode::ParamValue) << msg;
+  EXPECT_NE(msg.find("/params/H0"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("singular"), std::string::npos) << msg;
+}
+
+TEST(AdaptiveBlocks, MetadataIsComplete) {
+  for (const char* type : {"PorterPI", "Hagglund", "PerformanceIndex"}) {
+    const superblock::BlockTypeInfo* info = registry().find(type);
+    ASSERT_NE(info, nullptr) << type;
+    EXPECT_EQ(registry().pluginOf(type), "adaptive");
+    EXPECT_EQ(info->sample_time, superblock::SampleTimeRule::Discrete);
+    EXPECT_FALSE(info->doc.empty());
+    EXPECT_FALSE(info->metrics.empty());
+    EXPECT_FALSE(info->example.is_null());
+    for (const auto& p : info->params) EXPECT_FALSE(p.doc.empty()) << type << "." << p.name;
+    for (const auto& p : info->inputs) EXPECT_FALSE(p.doc.empty()) << type << "." << p.name;
+    // The example loads as written.
+    json doc = {{"format", "superblock/1"}, {"name", "example"}, {"blocks", {info->example}}};
+    EXPECT_NO_THROW(superblock::loadDiagram(doc, thesisFile("example.json"), registry())) << type;
+  }
+}
+
+}  // namespace
