@@ -152,14 +152,16 @@ int linearizeCommand(const QStringList& args) {
                                            roots)
                   << "\n";
       }
-      std::size_t k = sweeps.size();
-      while (k > 0) {
-        --k;
-        if (++idx[k] < sweeps[k].values.size()) break;
+      // Odometer step: the last sweep varies fastest; done when the first one wraps.
+      bool done = true;
+      for (std::size_t k = sweeps.size(); k-- > 0;) {
+        if (++idx[k] < sweeps[k].values.size()) {
+          done = false;
+          break;
+        }
         idx[k] = 0;
-        if (k == 0) k = sweeps.size() + 1;  // done
       }
-      if (k == sweeps.size() + 1) break;
+      if (done) break;
     }
     if (json) {
       nlohmann::json vars = nlohmann::json::array();

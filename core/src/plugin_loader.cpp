@@ -82,6 +82,9 @@ std::vector<fs::path> pluginSearchPath(const std::vector<std::string>& cli_paths
 void loadPlugin(Registry& registry, const fs::path& file) {
   if (!fs::exists(file)) pluginError(file, "plugin file does not exist");
   QPluginLoader loader(QString::fromStdString(fs::absolute(file).string()));
+  // Resolve every symbol at load time: a plugin with a missing symbol is refused here with the
+  // dynamic linker's message, instead of aborting the process in the middle of a run.
+  loader.setLoadHints(QLibrary::ResolveAllSymbolsHint);
   PluginInfo info = readMetadata(loader, file);
 
   for (const PluginInfo& loaded : registry.plugins())

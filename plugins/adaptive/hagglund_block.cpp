@@ -144,6 +144,9 @@ class HagglundBlock final : public Block {
                    {"skipped_fault_additions", hl.skipped_fault_additions},
                    {"min_d", std::isfinite(hl.min_d) ? nlohmann::json(hl.min_d) : nlohmann::json(nullptr)},
                    {"max_d", hl.max_d},
+                   {"condition", std::isfinite(id_->estimator().covarianceCondition())
+                                     ? nlohmann::json(id_->estimator().covarianceCondition())
+                                     : nlohmann::json(nullptr)},
                    {"plant_rejections", id_->plantRejections()},
                    {"filter_holds", id_->filterHolds()}};
     return m;
@@ -237,7 +240,7 @@ void registerHagglund(superblock::Registry& registry) {
                   {"H", "final filtered estimate (outputs x outputs)"},
                   {"theta", "final raw estimate of B1"},
                   {"health", "updates, skipped_updates (refused to keep P positive definite), "
-                             "no_information, fault_additions, min_d/max_d of the U-D factor, "
+                             "no_information, fault_additions, min_d/max_d of the U-D factor, condition (of P at the end), "
                              "plant_rejections (non-finite A, B), filter_holds"}};
   info.example = {{"id", "adapt"},
                   {"type", "Hagglund"},

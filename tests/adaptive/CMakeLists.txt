@@ -4,6 +4,6 @@ superblock_add_test(test_adaptive_kernels
           test_identifier.cpp alloc_counter.cpp
   LIBS superblock_adaptive_kernels)
 superblock_add_test(test_adaptive_blocks
-  SOURCES test_blocks.cpp
+  SOURCES test_blocks.cpp alloc_counter.cpp
   LIBS superblock_adaptive_kernels
   PLUGINS superblock_std superblock_adaptive)

@@ -7,8 +7,10 @@
 
 #include "adaptive/performance_index.hpp"
 #include "adaptive_loop.hpp"
+#include "alloc_counter.hpp"
 #include "superblock/diagram.hpp"
 #include "superblock/engine.hpp"
+#include "superblock/model.hpp"
 #include "superblock/error.hpp"
 #include "superblock/lti.hpp"
 #include "superblock/plugin_loader.hpp"
@@ -31,6 +33,13 @@ const superblock::Registry& registry() {
 // A diagram placed (virtually) in diagrams/thesis/, so "ctrl.json" etc. resolve to the real files.
 std::filesystem::path thesisFile(const char* name) {
   return std::filesystem::path(SUPERBLOCK_SOURCE_DIR) / "diagrams" / "thesis" / name;
+}
+
+// ["from", "to"] pairs (a braced list of string pairs would become a JSON object).
+json connections(std::initializer_list<std::pair<const char*, const char*>> pairs) {
+  json a = json::array();
+  for (const auto& [from, to] : pairs) a.push_back(json::array({from, to}));
+  return a;
 }
 
 json flat(const Eigen::MatrixXd& m) {
@@ -77,9 +86,9 @@ json adaptiveLoopDiagram(double t_final, double sf) {
          {"params", {{"scale_factor", sf}, {"H0", json(adaptive_test::kMach03B1)}}}},
         {{"id", "pindx"}, {"type", "SuperBlock"}, {"diagram", "pindx.json"}}}},
       {"connections",
-       {{"ref.y", "ctrl.r"}, {"plant.y", "ctrl.y"}, {"adapt2.H", "ctrl.H"}, {"up.y", "ctrl.pos_upper"},
-        {"lo.y", "ctrl.pos_lower"}, {"ctrl.u", "plant.u"}, {"ctrl.u", "adapt2.u"}, {"plant.y", "adapt2.y"},
-        {"A.y", "adapt2.A"}, {"B.y", "adapt2.B"}, {"ref.y", "pindx.y_model"}, {"plant.y", "pindx.y_host"}}},
+       connections({{"ref.y", "ctrl.r"}, {"plant.y", "ctrl.y"}, {"adapt2.H", "ctrl.H"}, {"up.y", "ctrl.pos_upper"},
+                    {"lo.y", "ctrl.pos_lower"}, {"ctrl.u", "plant.u"}, {"ctrl.u", "adapt2.u"}, {"plant.y", "adapt2.y"},
+                    {"A.y", "adapt2.A"}, {"B.y", "adapt2.B"}, {"ref.y", "pindx.y_model"}, {"plant.y", "pindx.y_host"}})},
       {"log",
        {{{"signal", "adapt2.H"}, {"name", "H"}},
         {{"signal", "adapt2.fault_r"}, {"name", "r"}},
@@ -149,6 +158,46 @@ TEST(AdaptiveBlocks, ThesisSuperblocksReproduceTheKernelLoop) {
   }
 }
 
+TEST(AdaptiveBlocks, StepLoopDoesNotAllocate) {
+  // The compiled adaptive loop, driven pass by pass as simulate() does, with heap allocations
+  // counted (malloc interposed: operator new and Eigen both go through it). A and B switch to the
+  // Mach 0.3 airframe at 1 s, so ADAPT recomputes its fixed part inside the loop.
+  json doc = adaptiveLoopDiagram(3.0, 1.0);
+  const auto a3 = adaptive_test::airframe(adaptive_test::kMach03Derivatives);
+  doc["blocks"].push_back({{"id", "A3"}, {"type", "Constant"}, {"params", {{"value", flat(a3.A)}}}});
+  doc["blocks"].push_back({{"id", "B3"}, {"type", "Constant"}, {"params", {{"value", flat(a3.B)}}}});
+  doc["blocks"].push_back({{"id", "chg"}, {"type", "Step"}, {"params", {{"time", 1.0}, {"after", 1.0}}}});
+  doc["blocks"].push_back({{"id", "selA"}, {"type", "Switch"}, {"params", {{"threshold", 0.5}}}});
+  doc["blocks"].push_back({{"id", "selB"}, {"type", "Switch"}, {"params", {{"threshold", 0.5}}}});
+  json conns = json::array();
+  for (const auto& c : doc["connections"])
+    if (c[1] != "adapt2.A" && c[1] != "adapt2.B") conns.push_back(c);
+  for (const auto& c : connections({{"A3.y", "selA.u1"}, {"chg.y", "selA.control"}, {"A.y", "selA.u2"},
+                                    {"B3.y", "selB.u1"}, {"chg.y", "selB.control"}, {"B.y", "selB.u2"},
+                                    {"selA.y", "adapt2.A"}, {"selB.y", "adapt2.B"}}))
+    conns.push_back(c);
+  doc["connections"] = conns;
+  const superblock::DiagramNode d = superblock::loadDiagram(doc, thesisFile("alloc.json"), registry());
+  std::unique_ptr<superblock::Model> m = superblock::compile(d, registry());
+  m->initialize();
+  const double h = m->baseStep();
+  std::size_t allocations = 0;
+  {
+    adaptive_test::CountAllocations count;
+    for (std::int64_t n = 0; n <= m->finalTick(); ++n) {
+      const double t = static_cast<double>(n) * h;
+      m->outputs({t, true, n});
+      m->updates({t, true, n});
+    }
+    allocations = count.count();
+  }
+  EXPECT_EQ(allocations, 0u);
+  // The loop ran: the estimator adapted after switch-on, and saw the new plant.
+  const int sig = m->findSignal("adapt2/adapt.fault_r");
+  ASSERT_GE(sig, 0);
+  EXPECT_NE(m->signalValue(sig)(0), 0.0);
+}
+
 json adaptWithDelays(int delays, json hagglund_params) {
   json blocks = {{{"id", "u"}, {"type", "Constant"}, {"params", {{"value", {0.1, 0.2}}}}},
                  {{"id", "y"}, {"type", "Constant"}, {"params", {{"value", {0.0, 0.0}}}}},
@@ -157,10 +206,10 @@ json adaptWithDelays(int delays, json hagglund_params) {
                  {{"id", "ud"}, {"type", "Mux"}, {"params", {{"widths", json(std::vector<int>(delays, 2))}}}},
                  {{"id", "yd"}, {"type", "Mux"}, {"params", {{"widths", json(std::vector<int>(delays, 2))}}}},
                  {{"id", "adapt"}, {"type", "Hagglund"}, {"sample_time", 0.01}, {"params", hagglund_params}}};
-  json conns = {{"u.y", "adapt.y"}, {"ud.y", "adapt.u_del"}, {"yd.y", "adapt.y_del"}, {"A.y", "adapt.A"}, {"B.y", "adapt.B"}};
+  json conns = connections({{"u.y", "adapt.y"}, {"ud.y", "adapt.u_del"}, {"yd.y", "adapt.y_del"}, {"A.y", "adapt.A"}, {"B.y", "adapt.B"}});
   for (int j = 1; j <= delays; ++j) {
-    conns.push_back({"u.y", "ud.u" + std::to_string(j)});
-    conns.push_back({"y.y", "yd.u" + std::to_string(j)});
+    conns.push_back(json::array({"u.y", "ud.u" + std::to_string(j)}));
+    conns.push_back(json::array({"y.y", "yd.u" + std::to_string(j)}));
   }
   return {{"format", "superblock/1"}, {"name", "adapt"}, {"simulation", {{"t_final", 0.05}, {"step", 0.01}}},
           {"blocks", blocks}, {"connections", conns}};
@@ -206,7 +255,7 @@ TEST(AdaptiveBlocks, ErrorsNameTheParameterOrPort) {
               {{{"id", "c2"}, {"type", "Constant"}, {"params", {{"value", {0.0, 0.0}}}}},
                {{"id", "c4"}, {"type", "Constant"}, {"params", {{"value", {1.0, 2.0, 2.0, 4.0}}}}},
                {{"id", "law"}, {"type", "PorterPI"}, {"sample_time", 0.01}, {"params", {{"H0", {1.0, 2.0, 2.0, 4.0}}}}}}},
-             {"connections", {{"c2.y", "law.e"}, {"c4.y", "law.H"}, {"c2.y", "law.pos_upper"}, {"c2.y", "law.pos_lower"}}}};
+             {"connections", connections({{"c2.y", "law.e"}, {"c4.y", "law.H"}, {"c2.y", "law.pos_upper"}, {"c2.y", "law.pos_lower"}})}};
   msg = failure(pi, &code);
   EXPECT_EQ(code, superblock::ErrorCode::ParamValue) << msg;
   EXPECT_NE(msg.find("/params/H0"), std::string::npos) << msg;

@@ -179,6 +179,7 @@ TEST(Hagglund, ConvergesToTheTableA2StepResponseMatrix) {
     EXPECT_GT(est.health().fault_additions, 0) << "the wrong start is an abrupt change";
     MatrixXd P = est.covariance();
     EXPECT_LT((P - cfg.a * MatrixXd::Identity(4, 4)).cwiseAbs().maxCoeff(), 0.05 * cfg.a) << "seed " << seed;
+    EXPECT_LT(est.covarianceCondition(), 1.2);  // back near a I
   }
 }
 

@@ -76,14 +76,17 @@ TEST(Identifier, RegressionUsesConditionedDelayedSamples) {
     u[k] = Eigen::Vector2d(std::sin(0.2 * k), std::cos(0.13 * k) - 1.0);
     y[k] = Eigen::Vector2d(0.01 * k * k, std::sin(0.5 * k));
   }
-  auto at = [](const std::vector<Eigen::Vector2d>& s, int k) { return k < 0 ? Eigen::Vector2d::Zero().eval() : s[k]; };
+  auto at = [](const std::vector<Eigen::Vector2d>& s, int k) -> Eigen::Vector2d {
+    if (k < 0) return Eigen::Vector2d::Zero();
+    return s[k];
+  };
   VectorXd u_del(2 * L), y_del(2 * L);
   for (int k = 0; k < K; ++k) {
     du[k] = 0.8 * at(du, k - 1) + 0.2 * (at(u, k) - at(u, k - 1));
     dy[k] = 0.8 * at(dy, k - 1) + 0.2 * (at(y, k) - at(y, k - 1));
     for (int j = 1; j <= L; ++j) {
-      u_del.segment(2 * (j - 1), 2) = at(u, k - j);
-      y_del.segment(2 * (j - 1), 2) = at(y, k - j);
+      u_del.segment<2>(2 * (j - 1)) = at(u, k - j);
+      y_del.segment<2>(2 * (j - 1)) = at(y, k - j);
     }
     id.step(k * 0.01, u_del, y[k], y_del, af.A, af.B);
     const Eigen::Vector2d duk1 = at(du, k - 1);
@@ -138,7 +141,9 @@ TEST(Identifier, FullModeParameterVectorAndHealth) {
 }
 
 TEST(Identifier, StepDoesNotAllocateEvenWhenThePlantChanges) {
+  for (EstimationMode mode : {EstimationMode::B1, EstimationMode::Full}) {
   IdentifierConfig cfg;
+  cfg.mode = mode;
   const auto a9 = adaptive_test::airframe(adaptive_test::kMach09Derivatives);
   const auto a3 = adaptive_test::airframe(adaptive_test::kMach03Derivatives);
   cfg.C = a9.C;
@@ -146,9 +151,8 @@ TEST(Identifier, StepDoesNotAllocateEvenWhenThePlantChanges) {
   cfg.switch_on = 0.05;
   StepResponseIdentifier id(4, cfg);
   VectorXd u_del = VectorXd::Random(10), y_del = VectorXd::Random(10), y = VectorXd::Random(2);
-  id.step(0.0, u_del, y, y_del, a9.A, a9.B);
   adaptive_test::CountAllocations count;
-  for (int k = 1; k < 200; ++k) {
+  for (int k = 0; k < 200; ++k) {  // from the first sample, which also sets the initial theta
     u_del(0) = std::sin(0.1 * k);
     y(1) = std::cos(0.2 * k);
     const auto& af = k < 100 ? a9 : a3;
@@ -156,6 +160,7 @@ TEST(Identifier, StepDoesNotAllocateEvenWhenThePlantChanges) {
   }
   EXPECT_EQ(count.count(), 0u);
   EXPECT_EQ(id.fixedDenominator()(4), superblock::lti::differenceEquation(a3.A, a3.B, a3.C, 0.01).A[3](0, 0));
+  }
 }
 
 TEST(Identifier, RejectsInconsistentConfiguration) {

@@ -29,6 +29,9 @@ void HagglundConfig::validate() const {
   require(d_max > 0.0 && !std::isnan(d_max), "d_max", "D cap must be > 0");
 }
 
+// (3-35)/(3-36) as printed mix up alpha and delta (OCR); the per-output forms (3-58) and (3-61)
+// of the algorithm summary are used, re-derived below from (3-31), (3-34) and (3-37) and checked
+// in the tests: stationary P = a I is kept, and alpha = alpha_d reproduces (3-34) exactly.
 Discounting discounting(double eta, double mu, double lambda, double v, double a) {
   Discounting d;
   // (3-58): delta making phi'P_{i-1} P_i P_{i-1} phi / phi'P_{i-1}^2 phi = a, eq (3-34), with
@@ -154,6 +157,11 @@ void HagglundBase::step(const Eigen::Ref<const Eigen::MatrixXd>& Phi,
     }
   }
   ++samples_;
+}
+
+double HagglundBase::covarianceCondition() const {
+  const Eigen::VectorXd ev = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(covariance(), Eigen::EigenvaluesOnly).eigenvalues();
+  return ev(0) > 0.0 ? ev(ev.size() - 1) / ev(0) : std::numeric_limits<double>::infinity();
 }
 
 // ---------------------------------------------------------------- U-D form

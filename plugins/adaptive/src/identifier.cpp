@@ -60,6 +60,7 @@ StepResponseIdentifier::StepResponseIdentifier(int states, const IdentifierConfi
   z_.setZero(m_);
   omega_.setZero(m_);
   theta_B1_.setZero(m_ * m_);
+  theta_init_.setZero(np_);
   H_ = cfg_.H0;
   raw_B1_ = cfg_.H0;
 }
@@ -82,7 +83,8 @@ void StepResponseIdentifier::refreshPlant(const Eigen::Ref<const Eigen::MatrixXd
 
 void StepResponseIdentifier::initialTheta() {
   // Section 5.3.1: start from the parameter vector of the model's transfer matrix, with B_1 = H0.
-  Eigen::VectorXd theta0 = Eigen::VectorXd::Zero(np_);
+  Eigen::VectorXd& theta0 = theta_init_;  // preallocated: this runs at the first sample
+  theta0.setZero();
   for (int r = 0; r < m_; ++r)
     for (int c = 0; c < m_; ++c) theta0(r * m_ + c) = cfg_.H0(r, c);
   if (cfg_.mode == EstimationMode::Full) {
@@ -91,7 +93,8 @@ void StepResponseIdentifier::initialTheta() {
         for (int c = 0; c < m_; ++c) theta0((j - 1) * m_ * m_ + r * m_ + c) = fixed_B_(r, (j - 1) * m_ + c);
     for (int j = 1; j <= N_; ++j) theta0(N_ * m_ * m_ + j - 1) = fixed_a_(j);
   }
-  est_.setTheta(theta0 * scale_.sf);
+  theta0 *= scale_.sf;
+  est_.setTheta(theta0);
 }
 
 void StepResponseIdentifier::step(double t, const Eigen::Ref<const Eigen::VectorXd>& u_del,

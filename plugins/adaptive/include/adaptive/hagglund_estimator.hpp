@@ -83,6 +83,8 @@ class HagglundBase {
   const EstimatorHealth& health() const { return health_; }
 
   virtual Eigen::MatrixXd covariance() const = 0;  // allocates; not for the step loop
+  // 2-norm condition number of P (eigenvalues); allocates, for end-of-run reports.
+  double covarianceCondition() const;
   virtual void covarianceDiagonal(Eigen::Ref<Eigen::VectorXd> out) const = 0;
 
  protected:

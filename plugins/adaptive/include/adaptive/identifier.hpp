@@ -83,7 +83,7 @@ class StepResponseIdentifier {
   Eigen::MatrixXd fixed_B_;         // [B_1 ... B_n], m x (m n)
   std::vector<PerturbationFilter> fu_, fy_;  // per lag: u lags 1..N, y lags 0..N
   Eigen::MatrixXd Phi_;
-  Eigen::VectorXd z_, omega_, theta_B1_;
+  Eigen::VectorXd z_, omega_, theta_B1_, theta_init_;
   HagglundEstimator est_;
   ParameterFilter pfilter_;
   Eigen::MatrixXd H_, raw_B1_;

@@ -1,0 +1,148 @@
+// analyze on the A/C airframe (ac.json) at Mach 0.9 and Mach 0.3: the difference-equation models of
+// Tables to the printed digits, and the design checks of section 4.3.1 as the thesis
+// states them (completely controllable and observable; rank deficiency of one in (4-8), from the
+// transmission zero at the origin, which is z = 1 after discretisation).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "analysis_fixture.hpp"
+
+namespace {
+
+using analysis_test::airframe;
+
+// A value as printed, with the half-unit of its last printed digit as the tolerance.
+struct Printed {
+  double value;
+  double tol;
+};
+Printed printed(const std::string& text) {
+  const auto dot = text.find('.');
+  const int decimals = dot == std::string::npos ? 0 : static_cast<int>(text.size() - dot - 1);
+  return {std::stod(text), 0.5 * std::pow(10.0, -decimals)};
+}
+
+struct Table {
+  const char* name;
+  int condition;
+  const char* a[4];      // A_i = a_i I
+  const char* b[4][4];   // B_i row-major (b11, b12, b21, b22)
+};
+
+// Tables, "Difference Equation Model Parameters", exactly as printed (T = 0.01 s).
+const Table kTables[] = {
+    {"Table A-2 (Mach 0.9)", 0,
+     {"-3.9697145", "5.90880295", "-3.90846236", ".9693739519"},
+     {{".00206579", ".00365134", "-.3178785", "-.0992575"},
+      {"-.0062434", "-.0109394", ".94689976", ".29550238"},
+      {".00622259", ".01090232", "-.9401651", "-.2932328"},
+      {"-.002045", "-.0036142", ".31114387", ".09698786"}}},
+    {"Table A-3 (Mach 0.3)", 1,
+     {"-3.99131", "5.97377273", "-3.9736152", ".991152575"},
+     {{".000768645", ".00068963", "-.03246486", ".00324069"},
+      {"-.00230457", "-.0020662", ".097218426", "-.0097182"},
+      {".002301487", ".0020636", "-.09704231", ".0097143"},
+      {"-.00076556", "-.0006870", ".032288744", "-.0032368"}}},
+};
+
+class AppendixATables : public ::testing::TestWithParam<Table> {};
+
+TEST_P(AppendixATables, DifferenceEquationToThePrintedDigits) {
+  const Table& t = GetParam();
+  const auto p = airframe(t.condition, 0.01);
+  ASSERT_EQ(p.difference.A.size(), 4u);
+  for (int i = 0; i < 4; ++i) {
+    const Printed a = printed(t.a[i]);
+    const Eigen::MatrixXd& Ai = p.difference.A[i];
+    EXPECT_NEAR(Ai(0, 0), a.value, a.tol) << t.name << " A" << i + 1;
+    EXPECT_NEAR(Ai(1, 1), a.value, a.tol) << t.name << " A" << i + 1;
+    EXPECT_EQ(Ai(0, 1), 0.0);
+    EXPECT_EQ(Ai(1, 0), 0.0);
+    for (int k = 0; k < 4; ++k) {
+      const Printed b = printed(t.b[i][k]);
+      EXPECT_NEAR(p.difference.B[i](k / 2, k % 2), b.value, b.tol)
+          << t.name << " B" << i + 1 << "(" << k / 2 + 1 << "," << k % 2 + 1 << ")";
+    }
+  }
+  // B1 is H(T) = C Psi (2-45), Appendix B.
+  EXPECT_LT((p.difference.B[0] - p.H).cwiseAbs().maxCoeff(), 1e-15);
+}
+
+TEST_P(AppendixATables, DesignChecksOfSection431) {
+  const Table& t = GetParam();
+  const auto p = airframe(t.condition, 0.01);
+  EXPECT_EQ(p.n, 4);
+  EXPECT_EQ(p.controllability_rank, 4) << t.name << ": completely controllable (4-5)";
+  EXPECT_EQ(p.observability_rank, 4) << t.name << ": completely observable (4-6)";
+  EXPECT_EQ(p.augmented_rank, p.n + p.m - 1) << t.name << ": rank deficiency of one in (4-8)";
+  // The deficiency is the transmission zero at the origin (q = d theta/dt, eq 4-7): a finite zero
+  // at s = 0, and z = exp(0 T) = 1 for the ZOH model.
+  ASSERT_TRUE(p.square);
+  double at_origin = 1e9, at_one = 1e9;
+  for (const auto& z : p.zeros) at_origin = std::min(at_origin, std::abs(z));
+  for (const auto& z : p.discrete_zeros) at_one = std::min(at_one, std::abs(z - 1.0));
+  EXPECT_LT(at_origin, 1e-9) << t.name;
+  EXPECT_LT(at_one, 1e-9) << t.name;
+  // A square 4-state plant with C B of full rank (a "regular" plant) has n - m = 2 finite zeros.
+  EXPECT_EQ(p.zeros.size(), 2u) << t.name;
+  // Independent construction: with D = 0 and C B invertible, the eigenvalues of
+  // A - B (C B)^{-1} C A are the n - m zeros plus m extra eigenvalues at 0. The zero that is not
+  // at the origin must be among them.
+  superblock::analysis::LinearModel lm;
+  airframe(t.condition, 0.01, &lm);
+  const Eigen::MatrixXd CB = lm.C * lm.B;
+  const Eigen::MatrixXd F = lm.A - lm.B * CB.inverse() * lm.C * lm.A;
+  const Eigen::VectorXcd ev = F.eigenvalues();
+  const std::complex<double> other = std::abs(p.zeros[0]) < std::abs(p.zeros[1]) ? p.zeros[1] : p.zeros[0];
+  double best = 1e9;
+  for (Eigen::Index i = 0; i < ev.size(); ++i) best = std::min(best, std::abs(ev[i] - other));
+  EXPECT_LT(best, 1e-8 * std::max(1.0, std::abs(other))) << t.name << " zero " << other;
+}
+
+INSTANTIATE_TEST_SUITE_P(Thesis, AppendixATables, ::testing::ValuesIn(kTables),
+                         [](const auto& info) { return info.param.condition == 0 ? "Mach09" : "Mach03"; });
+
+TEST(Analyze, Mach09IsOpenLoopUnstableWithARealRootNearPoint9) {
+  const auto p = airframe(0, 0.01);
+  int unstable = 0;
+  for (const auto& z : p.eigenvalues)
+    if (z.real() > 0) {
+      ++unstable;
+      EXPECT_NEAR(z.real(), 0.90, 0.01);
+      EXPECT_EQ(z.imag(), 0.0);
+    }
+  EXPECT_EQ(unstable, 1);
+  // Discrete eigenvalues are exp(lambda T).
+  ASSERT_EQ(p.discrete_eigenvalues.size(), p.eigenvalues.size());
+  for (std::size_t i = 0; i < p.eigenvalues.size(); ++i) {
+    double best = 1e9;
+    for (const auto& zd : p.discrete_eigenvalues)
+      best = std::min(best, std::abs(zd - std::exp(p.eigenvalues[i] * 0.01)));
+    EXPECT_LT(best, 1e-12);
+  }
+}
+
+TEST(Analyze, CliPrintsJsonWithTheSameResults) {
+  const std::string out = std::string(SUPERBLOCK_BINARY_DIR) + "/analyze_cli_test.json";
+  const std::string cmd = std::string(SUPERBLOCK_CLI) + " analyze " +
+                          analysis_test::thesisFile("ac.json") +
+                          " --block airframe --inputs u --outputs y --period 0.01 --json --plugin-path " +
+                          SUPERBLOCK_PLUGIN_DIR + " > " + out;
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  std::ifstream in(out);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j.at("controllability_rank").get<int>(), 4);
+  EXPECT_EQ(j.at("augmented_rank").get<int>(), 5);
+  const Printed a1 = printed("-3.9697145");
+  EXPECT_NEAR(j.at("difference_A").at(0).at(0).at(0).get<double>(), a1.value, a1.tol);
+  const Printed b1 = printed("-.3178785");
+  EXPECT_NEAR(j.at("H").at(1).at(0).get<double>(), b1.value, b1.tol);
+  EXPECT_EQ(j.at("model").at("A").size(), 4u);
+}
+
+}  // namespace
