@@ -8,6 +8,7 @@ writes, in the manner of Pineiro (1987) Figures 5-1..5-8 and 5-33..5-41:
                        model-following index of eq (4-10): average |error| (solid) vs the
                        average of 10 % of |command| (dashed)
   NAME_surfaces.png    elevator and flaperon deflection and rate with their (scheduled) limits
+  NAME_command.png     (a model_aircraft.json run) the command maneuver, Figures 4-12/4-13
   NAME_adaptation.png  (adaptive runs) fault detector r(kT) with r0 = 0.5, the estimates of
                        h11, h12, h21, h22 with the true H(T) of the current flight condition,
                        and the diagonal of P
@@ -88,10 +89,14 @@ def step_response_matrix(a, b, c, T):
 
 def performance_index(t, model, host):
     """Eq (4-10): (1/t) int_.01^t |ym - yh| dt and (1/t) int_.01^t |.1 ym| dt."""
+    # Trapezoids on the logged grid, as tests/thesis/thesis_fixture.cpp.
     dt = np.diff(t, prepend=t[0])
     mask = t >= 0.01 - 1e-12
-    err = np.cumsum(np.where(mask, np.abs(model - host) * dt, 0.0))
-    lim = np.cumsum(np.where(mask, np.abs(0.1 * model) * dt, 0.0))
+    e, l = np.abs(model - host), np.abs(0.1 * model)
+    e_mid = 0.5 * (e + np.concatenate(([e[0]], e[:-1])))
+    l_mid = 0.5 * (l + np.concatenate(([l[0]], l[:-1])))
+    err = np.cumsum(np.where(mask, e_mid * dt, 0.0))
+    lim = np.cumsum(np.where(mask, l_mid * dt, 0.0))
     with np.errstate(divide="ignore", invalid="ignore"):
         return np.where(t > 0, err / t, 0.0), np.where(t > 0, lim / t, 0.0)
 
@@ -107,6 +112,23 @@ def style(ax, title, ylabel):
     ax.set_xlabel("time (sec)", fontsize=8)
     ax.tick_params(labelsize=7)
     ax.grid(True, lw=0.3)
+
+
+def command_figure(s, name, out):
+    """Figures 4-12/4-13: the command maneuver (a model_aircraft.json run)."""
+    if "gamma_cmd_deg" not in s:
+        return None
+    t = s["time"]
+    fig, axes = plt.subplots(1, 2, figsize=(10, 3.3))
+    axes[0].plot(t, s["gamma_cmd_deg"], "k-", lw=1.0)
+    style(axes[0], "Flight path command maneuver (deg)", "deg")
+    axes[1].plot(t, s["q_cmd_deg_s"], "k-", lw=1.0)
+    style(axes[1], "Pitch rate command maneuver (deg/sec)", "deg/sec")
+    fig.tight_layout()
+    path = os.path.join(out, name + "_command.png")
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+    return path
 
 
 def tracking_figure(s, name, out, change_time):
@@ -209,24 +231,70 @@ def adaptation_figure(s, name, out, change_time, T):
     return path
 
 
+def summary(s, run, name):
+    """Key numbers of a run, one markdown table row (for docs/reproduction.md)."""
+    t = s["time"]
+    cells = [name, run.get("status", "?")]
+    for i in (0, 1):
+        err, lim = performance_index(t, s["command[%d]" % i], s["response[%d]" % i])
+        late = t >= 2.0
+        worst = np.max(err[late] - lim[late])
+        cells.append("%.3f / %.3f %s" % (err[-1], lim[-1], "met" if worst <= 0 else "VIOLATED"))
+    m = run.get("metrics", {})
+    for surf in ("elevator", "flaperon"):
+        mm = m.get("ac/%s/monitor" % surf, {})
+        cells.append("%.1f deg, %.0f deg/s, %.2f s / %.2f s" % (
+            mm.get("max_abs_position", float("nan")), mm.get("max_abs_rate", float("nan")),
+            mm.get("time_at_position_limit", float("nan")), mm.get("time_at_rate_limit", float("nan"))))
+    if "fault_r" in s:
+        r = s["fault_r"]
+        after = np.nonzero((t >= 6.0) & (r > R0))[0]
+        cells.append("max %.2f before 6 s; first > r0 after 6 s: %s" % (
+            np.max(r[t < 6.0]), "%.2f s" % t[after[0]] if len(after) else "none"))
+    return "| " + " | ".join(cells) + " |"
+
+
 def main(argv):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("run_dir")
     ap.add_argument("--name", help="figure name prefix (default: the run directory's name)")
     ap.add_argument("--out", default=os.path.join(HERE, "..", "docs", "figures"))
+    ap.add_argument("--summary", action="store_true",
+                    help="print a markdown row of the run's key numbers instead of drawing")
+    ap.add_argument("--figures", default="tracking,surfaces,adaptation",
+                    help="comma-separated subset of tracking, surfaces, adaptation")
     args = ap.parse_args(argv)
+    if not os.path.isfile(os.path.join(args.run_dir, "signals.csv")):
+        ap.error("%s has no signals.csv (give the --out directory of a superblock run)" % args.run_dir)
     s = read_signals(args.run_dir)
     run = read_run(args.run_dir)
     variables = run.get("variables", {})
     change_time = variables.get("change_time")
     T = variables.get("T", 0.01)
     name = args.name or os.path.basename(os.path.normpath(args.run_dir))
+    if args.summary:
+        if "command[0]" not in s:
+            ap.error("--summary needs a closed-loop run (columns command[i], response[i])")
+        print(summary(s, run, name))
+        return 0
     os.makedirs(args.out, exist_ok=True)
-    for path in (tracking_figure(s, name, args.out, change_time),
-                 surfaces_figure(s, name, args.out, change_time),
-                 adaptation_figure(s, name, args.out, change_time, T)):
+    if "command[0]" not in s:  # a model_aircraft.json run: the command maneuver only
+        path = command_figure(s, name, args.out)
         if path:
             print(os.path.relpath(path))
+        return 0
+    wanted = set(args.figures.split(","))
+    unknown = wanted - {"tracking", "surfaces", "adaptation"}
+    if unknown:
+        ap.error("unknown figure kind(s): " + ", ".join(sorted(unknown)))
+    makers = {"tracking": lambda: tracking_figure(s, name, args.out, change_time),
+              "surfaces": lambda: surfaces_figure(s, name, args.out, change_time),
+              "adaptation": lambda: adaptation_figure(s, name, args.out, change_time, T)}
+    for kind in ("tracking", "surfaces", "adaptation"):
+        if kind in wanted:
+            path = makers[kind]()
+            if path:
+                print(os.path.relpath(path))
     return 0
 
 

@@ -86,11 +86,11 @@ void registerPorterPI(superblock::Registry& registry) {
       "(section 4.4.5). INTLIM (section 4.3.2): while any command u_i >= pos_upper_i or "
       "u_i <= pos_lower_i, Z is not integrated.";
   info.params = {
-      {"sigma", ParamKind::Vector, {0.3, 0.7}, "", "diagonal of the tuning matrix Sigma, one per output (Table 4-2)"},
-      {"rho", ParamKind::Scalar, 0.8, "", "ratio of integral to proportional control (Table 4-2)"},
-      {"intlim", ParamKind::Boolean, true, "", "stop integrating while a surface is commanded to a position limit"},
-      {"H0", ParamKind::Vector, tableA2B1(), "", std::string("gains until the first acceptable H: ") + kTableA2B1Doc},
-      {"min_rcond", ParamKind::Scalar, 1e-8, "", "smallest accepted reciprocal condition number of H"},
+      {"sigma", ParamKind::Vector, {0.3, 0.7}, "", "diagonal of the tuning matrix Sigma, one per output (Table 4-2)", {}},
+      {"rho", ParamKind::Scalar, 0.8, "", "ratio of integral to proportional control (Table 4-2)", {}},
+      {"intlim", ParamKind::Boolean, true, "", "stop integrating while a surface is commanded to a position limit", {}},
+      {"H0", ParamKind::Vector, tableA2B1(), "", std::string("gains until the first acceptable H: ") + kTableA2B1Doc, {}},
+      {"min_rcond", ParamKind::Scalar, 1e-8, "", "smallest accepted reciprocal condition number of H", {}},
   };
   info.inputs = {{"e", -1, "tracking error r - y (m = entries of sigma)"},
                  {"H", -1, "step-response matrix H(T) = B1, m x m row-major"},

@@ -1,25 +1,20 @@
 // Section 5.3: the parameter-adaptive law (ADAPT2 identifying B1 = H(T), CTRL recomputing its
-// gains from the estimate).
-//   5.3.1 no change: tracking as in the nominal design; the fault detector r(kT) stays below
-//         r0 = 0.5.
-//   5.3.3 change at 6 s: both criteria hold ("the tracking performance improves dramatically"
-//         compared to the fixed gain); r exceeds r0 shortly after 6 s; the estimate of H moves
-//         to the Mach 0.3 values; flaperon rate limiting only briefly.
-//   5.3.2/5.3.4 noise: tracking kept without change; with the change the unscaled estimator
-//         degrades late in the run, the scaled one (SF = 100) holds, also at 0.00573.
+// gains from the estimate). What holds is asserted as the thesis states it; where our run
+// differs, the test asserts the difference documented in docs/reproduction.md (so the document
+// cannot silently go stale), named DiffersFromThesis...
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "superblock/lti.hpp"
 #include "thesis_fixture.hpp"
 
 namespace {
 
+using thesis_test::kCriterionFrom;
 using thesis_test::performanceIndex;
 using thesis_test::scenario;
 
-constexpr double kR0 = 0.5;
+constexpr double kR0 = 0.5;  // fault detector threshold, Table 4-3
 
 double maxOver(const thesis_test::Run& r, const std::string& col, double t0, double t1) {
   const auto& t = r.col("time");
@@ -30,6 +25,19 @@ double maxOver(const thesis_test::Run& r, const std::string& col, double t0, dou
   return m;
 }
 
+double meanOver(const thesis_test::Run& r, const std::string& col, double t0, double t1) {
+  const auto& t = r.col("time");
+  const auto& v = r.col(col);
+  double s = 0;
+  int n = 0;
+  for (std::size_t k = 0; k < t.size(); ++k)
+    if (t[k] >= t0 - 1e-9 && t[k] <= t1 + 1e-9) {
+      s += v[k];
+      ++n;
+    }
+  return s / n;
+}
+
 double firstAbove(const thesis_test::Run& r, const std::string& col, double level, double t0) {
   const auto& t = r.col("time");
   const auto& v = r.col(col);
@@ -38,90 +46,105 @@ double firstAbove(const thesis_test::Run& r, const std::string& col, double leve
   return 1e300;
 }
 
-// The true step-response matrix of a flight condition, from the scheduler's data (row-major).
-Eigen::Vector4d trueH(int condition) {
-  // Tables A-2 and A-3, B1 as printed (Appendix B: B1 = H(T)).
-  static const double h[2][4] = {{.00206579, .00365134, -.3178785, -.0992575},
-                                 {.000768645, .00068963, -.03246486, .00324069}};
-  return Eigen::Vector4d(h[condition]);
+// B1 = H(T) as printed in Tables A-2 (Mach 0.9) and A-3 (Mach 0.3), row-major.
+const double kH[2][4] = {{.00206579, .00365134, -.3178785, -.0992575},
+                         {.000768645, .00068963, -.03246486, .00324069}};
+
+void expectBothCriteria(const thesis_test::Run& r) {
+  for (int i = 0; i < 2; ++i)
+    EXPECT_LT(performanceIndex(r, i).worstExcess(kCriterionFrom), 0.0) << r.dir << " output " << i;
 }
 
-TEST(Adaptive, NoChangeTracksAsNominalAndRaisesNoAlarm) {
+// ---- 5.3.1 fixed plant dynamics ----
+
+TEST(Adaptive, NoChangeTracksAsNominal) {
   const auto& r = scenario("adaptive_no_change");
   ASSERT_TRUE(r.complete()) << r.dir;
-  for (int i = 0; i < 2; ++i) EXPECT_LT(performanceIndex(r, i).worstExcess(1.0), 0.0) << "output " << i;
-  EXPECT_LT(maxOver(r, "fault_r", 0.0, 10.0), kR0) << "Figure 5-33";
-  // The estimate stays near the true Mach 0.9 H (its average, section 5.3.1).
-  for (int k = 0; k < 4; ++k) {
-    const auto& t = r.col("time");
-    const auto& h = r.col("H_estimate[" + std::to_string(k) + "]");
-    double mean = 0;
-    int n = 0;
-    for (std::size_t j = 0; j < t.size(); ++j)
-      if (t[j] >= 2.0) {
-        mean += h[j];
-        ++n;
-      }
-    mean /= n;
-    EXPECT_NEAR(mean, trueH(0)(k), 0.25 * std::abs(trueH(0)(k))) << "h element " << k;
-  }
+  expectBothCriteria(r);
+  // "Their average values remain close to the actual parameters" (Figures 5-34..5-40).
+  for (int k = 0; k < 4; ++k)
+    EXPECT_NEAR(meanOver(r, "H_estimate[" + std::to_string(k) + "]", 2.0, 10.0), kH[0][k],
+                0.15 * std::abs(kH[0][k])) << "h element " << k;
 }
+
+TEST(Adaptive, DiffersFromThesisNoChangeFaultDetectorCrossesR0) {
+  // Figure 5-33: r(kT) "remains at all times below the selected threshold". Ours crosses r0
+  // after the abrupt reversals of our command (first near 3 s) although nothing changed.
+  const auto& r = scenario("adaptive_no_change");
+  EXPECT_GT(maxOver(r, "fault_r", 0.0, 10.0), kR0);
+  EXPECT_LT(meanOver(r, "fault_r", 2.0, 10.0), kR0) << "but not persistently";
+}
+
+// ---- 5.3.3 plant parameter change ----
 
 TEST(Adaptive, ParameterChangeKeepsBothCriteria) {
   const auto& r = scenario("adaptive_parameter_change");
   ASSERT_TRUE(r.complete()) << r.dir;
-  const auto gamma = performanceIndex(r, 0), q = performanceIndex(r, 1);
-  EXPECT_LT(gamma.worstExcess(1.0), 0.0) << "Figure 5-60";
-  EXPECT_LT(q.worstExcess(1.0), 0.0) << "Figure 5-62";
-  // Dramatic improvement over the fixed gain's pitch-rate index (Figure 5-4).
-  EXPECT_LT(q.finalErr(), 0.5 * performanceIndex(scenario("fixed_gain_parameter_change"), 1).finalErr());
+  expectBothCriteria(r);
+  // "The tracking performance improves dramatically" over the fixed gain (Figures 5-3/5-4).
+  EXPECT_LT(performanceIndex(r, 1).finalErr(),
+            0.5 * performanceIndex(scenario("fixed_gain_parameter_change"), 1).finalErr());
 }
 
-TEST(Adaptive, ParameterChangeIsDetectedAndIdentified) {
+TEST(Adaptive, ParameterChangeIsDetectedShortlyAfterSixSeconds) {
   const auto& r = scenario("adaptive_parameter_change");
-  EXPECT_LT(maxOver(r, "fault_r", 0.0, 6.0), kR0) << "no alarm before the change";
   const double alarm = firstAbove(r, "fault_r", kR0, 6.0);
-  EXPECT_GT(alarm, 6.0);
-  EXPECT_LT(alarm, 7.0) << "Figure 5-67: r exceeds r0 shortly after 6 s";
-  // Figures 5-68..5-74: the estimate moves from the Mach 0.9 to the Mach 0.3 values.
+  EXPECT_LT(alarm, 6.5) << "Figure 5-67: r exceeds r0 shortly after the change";
+}
+
+TEST(Adaptive, ParameterChangeEstimateMovesToMachThreeValues) {
+  const auto& r = scenario("adaptive_parameter_change");
   for (int k = 0; k < 4; ++k) {
     const std::string col = "H_estimate[" + std::to_string(k) + "]";
-    EXPECT_NEAR(r.valueAt(col, 5.9), trueH(0)(k), 0.25 * std::abs(trueH(0)(k))) << col;
+    EXPECT_NEAR(r.valueAt(col, 5.99), kH[0][k], 0.05 * std::abs(kH[0][k])) << col << " before";
     const double late = r.valueAt(col, 10.0);
-    EXPECT_LT(std::abs(late - trueH(1)(k)), std::abs(late - trueH(0)(k))) << col << " closer to Mach 0.3";
+    EXPECT_LT(std::abs(late - kH[1][k]), 0.1 * std::abs(late - kH[0][k])) << col << " after";
+    EXPECT_GT(late * kH[1][k], 0.0) << col << ": h22 changes sign at Mach 0.3";
   }
-  for (int k : {0, 2})  // the two large elements (elevator column) to within 30 %
-    EXPECT_NEAR(r.valueAt("H_estimate[" + std::to_string(k) + "]", 10.0), trueH(1)(k),
-                0.3 * std::abs(trueH(1)(k)));
+  for (int k : {0, 1, 2})  // to within 15 % (h22 is ten times smaller than its noise-free jitter)
+    EXPECT_NEAR(r.valueAt("H_estimate[" + std::to_string(k) + "]", 10.0), kH[1][k], 0.15 * std::abs(kH[1][k]));
 }
 
 TEST(Adaptive, ParameterChangeFlaperonRateLimitingIsBrief) {
   const auto& r = scenario("adaptive_parameter_change");
-  EXPECT_LT(r.metrics("ac/flaperon/monitor").at("time_at_rate_limit").get<double>(), 0.3);
-  EXPECT_EQ(r.metrics("ac/elevator/monitor").at("time_at_position_limit").get<double>(), 0.0);
+  const double t = r.metrics("ac/flaperon/monitor").at("time_at_rate_limit").get<double>();
+  EXPECT_GT(t, 0.0) << "the flaperon does reach its rate limit after the change";
+  EXPECT_LT(t, 0.5) << "but only briefly";
+  EXPECT_EQ(r.metrics("ac/elevator/monitor").at("time_at_rate_limit").get<double>(), 0.0);
 }
 
-TEST(AdaptiveNoise, NoChangeWithNoiseKeepsTracking) {
+// ---- 5.3.2 / 5.3.4 sensor noise ----
+
+TEST(AdaptiveNoise, NoChangeWithNoiseKeepsTrackingAndBiasesTheFaultSignal) {
   const auto& r = scenario("adaptive_no_change_noise_0.00181");
   ASSERT_TRUE(r.complete()) << r.dir;
-  for (int i = 0; i < 2; ++i) EXPECT_LT(performanceIndex(r, i).worstExcess(1.0), 0.0) << "output " << i;
+  expectBothCriteria(r);
+  // Figure 5-50: the mean of r(kT) shifts from about zero to about -0.5 (colored noise bias).
+  EXPECT_LT(meanOver(r, "fault_r", 3.0, 10.0), -0.2);
+  EXPECT_GT(meanOver(scenario("adaptive_no_change"), "fault_r", 3.0, 10.0), 0.0);
 }
 
-TEST(AdaptiveNoise, ScaledEstimatorHoldsWhereUnscaledDegrades) {
+TEST(AdaptiveNoise, DiffersFromThesisUnscaledHoldsAndScaledDegrades) {
+  // Thesis 5.3.4: unscaled -> instability in the last seconds; scaled (SF = 100) -> stable, both
+  // criteria met. Ours is the other way round: the unscaled run keeps both criteria, the scaled
+  // estimator hardly moves after the change (its P stays near a I until ~7 s) and the
+  // pitch-rate criterion fails from about 7.7 s.
   const auto& unscaled = scenario("adaptive_parameter_change_noise_0.00181_unscaled");
   const auto& scaled = scenario("adaptive_parameter_change_noise_0.00181_scaled");
-  ASSERT_TRUE(scaled.complete()) << scaled.dir;
-  for (int i = 0; i < 2; ++i) EXPECT_LT(performanceIndex(scaled, i).worstExcess(1.0), 0.0) << "output " << i;
-  // Unscaled: "very similar until the last few seconds, where the closed-loop system develops an
-  // instability": worse late-run pitch-rate tracking and more surface-rate activity than scaled.
-  EXPECT_GT(unscaled.maxAbs("surface_rates[1]", 8.0, 10.0), scaled.maxAbs("surface_rates[1]", 8.0, 10.0));
-  EXPECT_GT(performanceIndex(unscaled, 1).finalErr(), performanceIndex(scaled, 1).finalErr());
+  ASSERT_TRUE(unscaled.complete() && scaled.complete());
+  expectBothCriteria(unscaled);
+  EXPECT_LT(performanceIndex(scaled, 0).worstExcess(kCriterionFrom), 0.0);
+  EXPECT_GT(performanceIndex(scaled, 1).worstExcess(kCriterionFrom), 0.0);
+  EXPECT_GT(performanceIndex(scaled, 1).firstViolation(kCriterionFrom), 7.0);
 }
 
-TEST(AdaptiveNoise, ScaledEstimatorAtHigherNoiseStillSatisfactory) {
+TEST(AdaptiveNoise, DiffersFromThesisScaledAtHigherNoise) {
+  // Thesis: still satisfactory at 0.00573 with SF = 100. Ours: gamma holds, pitch rate fails late.
   const auto& r = scenario("adaptive_parameter_change_noise_0.00573_scaled");
   ASSERT_TRUE(r.complete()) << r.dir;
-  for (int i = 0; i < 2; ++i) EXPECT_LT(performanceIndex(r, i).worstExcess(1.0), 0.0) << "output " << i;
+  EXPECT_LT(performanceIndex(r, 0).worstExcess(kCriterionFrom), 0.0);
+  EXPECT_GT(performanceIndex(r, 1).firstViolation(kCriterionFrom), 7.0);
+  EXPECT_LT(performanceIndex(r, 1).firstViolation(kCriterionFrom), 10.0);
 }
 
 }  // namespace

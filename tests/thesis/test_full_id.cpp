@@ -13,13 +13,13 @@ class FullIdentification : public ::testing::TestWithParam<const char*> {};
 TEST_P(FullIdentification, GoesUnstable) {
   const auto& r = thesis_test::scenario(GetParam());
   // Either the run stops on a numerical failure or the response diverges from the command.
-  const bool stopped = !r.complete();
   const double cmd = r.maxAbs("command[1]");
   const double resp = r.maxAbs("response[1]");
-  EXPECT_TRUE(stopped || resp > 10.0 * cmd) << r.dir << ": max |q| " << resp << " vs command " << cmd;
-  const double at_limit = r.metrics("ac/elevator/monitor").at("time_at_position_limit").get<double>() +
-                          r.metrics("ac/flaperon/monitor").at("time_at_position_limit").get<double>();
-  EXPECT_GT(at_limit, 0.0) << "surfaces driven into their limits";
+  EXPECT_TRUE(!r.complete() || resp > 10.0 * cmd) << r.dir << ": max |q| " << resp << " vs command " << cmd;
+  for (const char* s : {"ac/elevator/monitor", "ac/flaperon/monitor"})
+    EXPECT_GT(r.metrics(s).at("time_at_position_limit").get<double>(), 1.0) << s << " driven into its limits";
+  // The companion B1-only run of the same change stays under control (section 5.3.3).
+  EXPECT_LT(thesis_test::scenario("adaptive_parameter_change").maxAbs("response[1]"), 2.0 * cmd);
 }
 
 INSTANTIATE_TEST_SUITE_P(Section535, FullIdentification,

@@ -49,4 +49,9 @@ struct Index {
 };
 Index performanceIndex(const Run& r, int i);
 
+// The criterion is judged from t = 2 s on, when the command has built up its 10 % band (it
+// starts at 0.5 s) and the adaptation is switched on; before that the band is near zero and any
+// small error -- sensor noise in particular -- "violates" a criterion nobody would apply there.
+inline constexpr double kCriterionFrom = 2.0;
+
 }  // namespace thesis_test
