@@ -106,10 +106,11 @@ void registerActuatorMonitor(Registry& registry) {
   info.type = "ActuatorMonitor";
   info.category = "aero";
   info.doc =
-      "Watches a control surface (a sink): records the peak |position| and |rate| and the time "
-      "spent at a position limit (position within position_tolerance of upper or lower, or "
-      "beyond) and at the rate limit (|rate| >= rate_limit * (1 - rate_tolerance)) over the "
-      "major steps, for the thesis' surface checks (section 4.3.4, Table 4-1). Feed it the "
+      "Watches a control surface: peak position and rate, and the time at the position and rate "
+      "limits, for the thesis' surface checks (section 4.3.4, Table 4-1). A sink; over the major "
+      "steps it records the peak |position| and |rate| and the time spent at a position limit "
+      "(position within position_tolerance of upper or lower, or beyond) and at the rate limit "
+      "(|rate| >= rate_limit * (1 - rate_tolerance)). Feed it the "
       "surface rate after the rate canceller, so a surface stopped at a position limit is not "
       "counted as rate limited.";
   info.params = {

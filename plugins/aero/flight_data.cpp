@@ -57,6 +57,7 @@ class Reader {
   std::string file_, block_;
 };
 
+constexpr const char* kFormat = "superblock-aero-data/1";
 const char* kStates[] = {"theta", "u", "alpha", "q"};
 const char* kInputs[] = {"de", "df"};
 const char* kSurfaces[] = {"elevator", "flaperon"};
@@ -114,8 +115,16 @@ FlightData readFlightData(const std::string& file, const std::string& block_path
   if (!in) r.fail("", "cannot read flight data file '" + file + "'", ErrorCode::Io);
   std::stringstream ss;
   ss << in.rdbuf();
-  Json doc = Json::parse(ss.str(), nullptr, false);
-  if (doc.is_discarded()) r.fail("", "'" + file + "' is not valid JSON", ErrorCode::Json);
+  Json doc;
+  try {
+    doc = Json::parse(ss.str());
+  } catch (const Json::parse_error& e) {
+    r.fail("", "'" + file + "' is not valid JSON: " + e.what(), ErrorCode::Json);
+  }
+  const Json& format = r.member(doc, "", "format");
+  if (!format.is_string() || format.get<std::string>() != kFormat)
+    r.fail("/format", "format " + format.dump() + " is not supported; expected \"" + kFormat + "\"",
+           ErrorCode::Format);
 
   FlightData data;
   data.file = file;

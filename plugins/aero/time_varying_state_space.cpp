@@ -79,8 +79,9 @@ void registerTimeVaryingStateSpace(Registry& registry) {
   info.type = "TimeVaryingStateSpace";
   info.category = "aero";
   info.doc =
-      "Linear state-space system whose A and B matrices are input signals (row-major), e.g. from "
-      "a GainScheduler: dx/dt = A(t) x + B(t) u, y = C x, x(0) = x0. This is the thesis A/C "
+      "Linear state-space system whose A and B matrices are input signals (row-major, for "
+      "instance from a GainScheduler): dx/dt = A(t) x + B(t) u, y = C x, x(0) = x0. This is the "
+      "thesis A/C "
       "(Figure 4-2, eq 4-1) with state (theta, u, alpha, q) in (deg, ft/s, deg, deg/s), inputs "
       "(elevator, flaperon) in deg and C = [[1,0,-1,0],[0,0,0,1]] giving gamma = theta - alpha and "
       "q (eq 4-3). The number of states n is the number of columns of C; m follows from u or B.";

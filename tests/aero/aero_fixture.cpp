@@ -10,8 +10,11 @@ namespace aero_test {
 
 const superblock::Registry& registry() {
   static superblock::Registry* r = [] {
+    // Only the two plugins these tests are about, so a sibling plugin mid-build cannot break them.
     auto* reg = new superblock::Registry();
-    superblock::loadPlugins(*reg, {SUPERBLOCK_PLUGIN_DIR});
+    const std::filesystem::path dir = SUPERBLOCK_PLUGIN_DIR;
+    superblock::loadPlugin(*reg, dir / "libsuperblock_std.so");
+    superblock::loadPlugin(*reg, dir / "libsuperblock_aero.so");
     return reg;
   }();
   return *r;

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "aero_fixture.hpp"
+#include "superblock/error.hpp"
 #include "superblock/lti.hpp"
 
 namespace {
@@ -99,6 +100,29 @@ TEST(Airframe, AcDiagramIsTheAirframeBehind44OverSPlus44Actuators) {
   }
   EXPECT_GT(scale, 0.5);
   EXPECT_LT(worst, 1e-7 * scale) << "max deviation " << worst << " of " << scale;
+}
+
+TEST(Airframe, WrongMatrixWidthIsAWidthErrorNamingThePort) {
+  const json d = {
+      {"format", "superblock/1"},
+      {"simulation", {{"t_final", 0.1}, {"step", 0.01}}},
+      {"blocks",
+       {{{"id", "u"}, {"type", "Constant"}, {"params", {{"value", json::array({1.0, 0.5})}}}},
+        {{"id", "A"}, {"type", "Constant"}, {"params", {{"value", std::vector<double>(16, 0.0)}}}},
+        {{"id", "B"}, {"type", "Constant"}, {"params", {{"value", std::vector<double>(6, 0.0)}}}},
+        {{"id", "plant"}, {"type", "TimeVaryingStateSpace"}, {"params", {{"C", json::parse("[[1,0,-1,0],[0,0,0,1]]")}}}},
+        {{"id", "t1"}, {"type", "Terminator"}},
+        {{"id", "t2"}, {"type", "Terminator"}}}},
+      {"connections", aero_test::links({{"u.y", "plant.u"}, {"A.y", "plant.A"}, {"B.y", "plant.B"},
+                                        {"plant.y", "t1.u"}, {"plant.x", "t2.u"}})}};
+  try {
+    aero_test::run(d);
+    FAIL() << "expected a width error";
+  } catch (const superblock::Error& e) {
+    EXPECT_EQ(e.code(), superblock::ErrorCode::Width);
+    EXPECT_NE(e.message().find("'B'"), std::string::npos) << e.what();
+    EXPECT_NE(e.message().find("8"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

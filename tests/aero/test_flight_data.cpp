@@ -178,6 +178,22 @@ TEST(FlightDataErrors, MissingDerivativeNamesKeyAndPointer) {
   std::filesystem::remove(tmp);
 }
 
+TEST(FlightDataErrors, SyntaxAndFormatErrorsNameTheFile) {
+  const auto tmp = std::filesystem::temp_directory_path() / "aero_test_bad_syntax.json";
+  json d = schedulerDiagram("A", 0);
+  d["blocks"][0]["params"]["file"] = tmp.string();
+  std::ofstream(tmp) << "{\"format\": \"superblock-aero-data/1\", \"C\": [1, }";
+  superblock::Error e = loadError(d);
+  EXPECT_EQ(e.code(), superblock::ErrorCode::Json);
+  EXPECT_EQ(e.where().file, tmp.string());
+  EXPECT_NE(e.message().find("not valid JSON"), std::string::npos) << e.what();
+  std::ofstream(tmp) << R"({"format": "superblock-aero-data/2", "C": [], "conditions": []})";
+  e = loadError(d);
+  EXPECT_EQ(e.code(), superblock::ErrorCode::Format);
+  EXPECT_EQ(e.where().pointer, "/format");
+  std::filesystem::remove(tmp);
+}
+
 TEST(FlightDataErrors, UnknownQuantityListsTheChoices) {
   json d = schedulerDiagram("Q", 0);
   const superblock::Error e = loadError(d);

@@ -16,15 +16,22 @@ namespace {
 
 using analysis_test::airframe;
 
-// A value as printed, with the half-unit of its last printed digit as the tolerance.
+// A value as printed, and how closely it can be compared. The tables come from the thesis'
+// single-precision computation (about 7 significant digits) and their last digit is sometimes
+// rounded, sometimes cut off: the tolerance is one unit in the last printed digit, taken no finer
+// than the 7th significant digit. (Against our double-precision ZOH model most entries agree to
+// half a unit; B2(2,1) of Table A-2, .94689976, is 1.9 units off in its 8th digit.)
 struct Printed {
   double value;
   double tol;
 };
 Printed printed(const std::string& text) {
+  const double v = std::stod(text);
   const auto dot = text.find('.');
   const int decimals = dot == std::string::npos ? 0 : static_cast<int>(text.size() - dot - 1);
-  return {std::stod(text), 0.5 * std::pow(10.0, -decimals)};
+  const int exponent = static_cast<int>(std::floor(std::log10(std::abs(v))));  // of the 1st digit
+  const int seventh = 6 - exponent;  // decimal place of the 7th significant digit
+  return {v, std::pow(10.0, -std::min(decimals, seventh))};
 }
 
 struct Table {

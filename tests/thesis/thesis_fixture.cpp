@@ -51,6 +51,18 @@ double Run::valueAt(const std::string& name, double tq) const {
 
 namespace {
 
+// The run directories of this process, removed at exit.
+const fs::path& scratch() {
+  static const fs::path dir = fs::temp_directory_path() / ("superblock_thesis_" + std::to_string(::getpid()));
+  static const struct Cleanup {
+    ~Cleanup() {
+      std::error_code ec;
+      fs::remove_all(dir, ec);
+    }
+  } cleanup;
+  return dir;
+}
+
 std::vector<std::string> splitCsv(const std::string& line) {
   std::vector<std::string> out;
   std::stringstream ss(line);
@@ -66,7 +78,7 @@ Run execute(const fs::path& diagram, const std::string& name,
   for (const auto& [k, v] : set) tag += "__" + k + "_" + v;
   for (char& c : tag)
     if (c == '/' || c == ' ') c = '_';
-  r.dir = (fs::temp_directory_path() / ("superblock_thesis_" + std::to_string(::getpid())) / tag).string();
+  r.dir = (scratch() / tag).string();
   fs::create_directories(r.dir);
   std::string cmd = std::string("\"") + SUPERBLOCK_CLI + "\" run \"" + diagram.string() + "\" --out \"" + r.dir + "\" --quiet";
   for (const auto& [k, v] : set) cmd += " --set " + k + "=" + v;
