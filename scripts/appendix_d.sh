@@ -13,6 +13,6 @@ mkdir -p "$OUT"
 "$SB" linearize "$D" --set sigma2=0.7 --set rho=0.8 --sweep sigma1=0.1,0.2,0.3,0.5 --json > "$OUT/table_d1.json"
 "$SB" linearize "$D" --set sigma1=0.3 --set rho=0.8 --sweep sigma2=0.4,0.5,0.7,0.8 --json > "$OUT/table_d2.json"
 "$SB" linearize "$D" --set sigma1=0.3 --set sigma2=0.7 --sweep rho=0.6,0.8,1.0,1.2 --json > "$OUT/table_d3.json"
-/usr/bin/python3 scripts/root_locus.py --markdown "$OUT"/table_d1.json "$OUT"/table_d2.json "$OUT"/table_d3.json > "$OUT/tables.md"
+/usr/bin/python3 scripts/root_locus.py --markdown --titles "Table D-1,Table D-2,Table D-3" "$OUT"/table_d1.json "$OUT"/table_d2.json "$OUT"/table_d3.json > "$OUT/tables.md"
 /usr/bin/python3 scripts/root_locus.py -o "$OUT/root_locus.png" "$OUT"/table_d1.json "$OUT"/table_d2.json "$OUT"/table_d3.json
 cat "$OUT/tables.md"

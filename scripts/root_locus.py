@@ -53,13 +53,15 @@ def appendix_d_labels(point, roots):
     return [r1, r2, r3, r4, r5, r6]
 
 
-def markdown(docs):
+def markdown(docs, titles):
     out = []
-    for doc in docs:
+    for i, doc in enumerate(docs):
         var = ", ".join(doc["variables"])
         fixed = {k: v for k, v in doc["sweep"][0].get("set", {}).items() if k not in doc["variables"]}
         title = f"Sweep of {var}" + (" (" + ", ".join(f"{k} = {v}" for k, v in sorted(fixed.items())) + ")"
                                      if fixed else "")
+        if i < len(titles):
+            title = f"{titles[i]}: {title[0].lower()}{title[1:]}"
         out.append(f"#### {title}\n")
         labelled = all(appendix_d_labels(p, roots_of(p)) for p in doc["sweep"])
         n = max(len(p["eigenvalues"]) for p in doc["sweep"])
@@ -115,10 +117,11 @@ def main():
     ap.add_argument("sweeps", nargs="+", help="JSON from superblock linearize --sweep ... --json")
     ap.add_argument("-o", "--output", default="root_locus.png", help="plot file (PNG, SVG, PDF)")
     ap.add_argument("--markdown", action="store_true", help="print markdown tables instead of plotting")
+    ap.add_argument("--titles", default="", help="comma-separated table titles, one per sweep file")
     a = ap.parse_args()
     docs = [load(p) for p in a.sweeps]
     if a.markdown:
-        print(markdown(docs))
+        print(markdown(docs, [t for t in a.titles.split(",") if t]))
     else:
         plot(docs, a.output)
         print(a.output)

@@ -1,6 +1,9 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Helpers shared by several test areas (the heap-allocation counter).
+set(SUPERBLOCK_TEST_SUPPORT "${CMAKE_CURRENT_SOURCE_DIR}/support")
+
 # superblock_add_test(<name> SOURCES <src>... [LIBS <lib>...] [PLUGINS <target>...] [PROPERTIES <ctest props>...])
 # One executable per test file group, so one broken area does not hide the others. Test
 # executables land in the build's bin/ folder and find the build plugins like the CLI does.
@@ -8,6 +11,7 @@ function(superblock_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;PLUGINS;PROPERTIES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE superblock_core GTest::gtest GTest::gtest_main ${ARG_LIBS})
+  target_include_directories(${name} PRIVATE "${SUPERBLOCK_TEST_SUPPORT}")
   target_compile_definitions(${name} PRIVATE
     SUPERBLOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SUPERBLOCK_BINARY_DIR="${PROJECT_BINARY_DIR}"

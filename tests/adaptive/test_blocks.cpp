@@ -183,7 +183,7 @@ TEST(AdaptiveBlocks, StepLoopDoesNotAllocate) {
   const double h = m->baseStep();
   std::size_t allocations = 0;
   {
-    adaptive_test::CountAllocations count;
+    testsupport::CountAllocations count;
     for (std::int64_t n = 0; n <= m->finalTick(); ++n) {
       const double t = static_cast<double>(n) * h;
       m->outputs({t, true, n});

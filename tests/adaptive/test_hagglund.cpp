@@ -232,7 +232,7 @@ TEST(Hagglund, NoCovarianceGrowthWithoutExcitation) {
   const auto no_info_before = est.health().no_information;
   std::size_t allocations = 0;
   {
-    adaptive_test::CountAllocations count;
+    testsupport::CountAllocations count;
     for (int k = 0; k < 1000000; ++k) {
       y << N(rng), N(rng);
       est.step(Phi, y, omega, true);

@@ -151,7 +151,7 @@ TEST(Identifier, StepDoesNotAllocateEvenWhenThePlantChanges) {
   cfg.switch_on = 0.05;
   StepResponseIdentifier id(4, cfg);
   VectorXd u_del = VectorXd::Random(10), y_del = VectorXd::Random(10), y = VectorXd::Random(2);
-  adaptive_test::CountAllocations count;
+  testsupport::CountAllocations count;
   for (int k = 0; k < 200; ++k) {  // from the first sample, which also sets the initial theta
     u_del(0) = std::sin(0.1 * k);
     y(1) = std::cos(0.2 * k);

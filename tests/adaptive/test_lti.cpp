@@ -178,7 +178,7 @@ TEST(Lti, RejectsBadShapesAndPeriod) {
 namespace {
 
 TEST(Lti, AllocationCounterSeesAllocations) {
-  adaptive_test::CountAllocations count;
+  testsupport::CountAllocations count;
   Eigen::MatrixXd M = Eigen::MatrixXd::Random(7, 7);
   EXPECT_GE(count.count(), 1u);
   EXPECT_TRUE(M.allFinite());
@@ -194,7 +194,7 @@ TEST(Lti, WorkspaceMatchesAndDoesNotAllocate) {
     const auto de = lti::differenceEquation(A, B, C, 0.01);
     std::size_t allocations = 0;
     {
-      adaptive_test::CountAllocations count;
+      testsupport::CountAllocations count;
       ASSERT_TRUE(ws.compute(A, B, C, 0.01));
       allocations = count.count();
     }

@@ -106,7 +106,7 @@ TEST(PorterPI, StepLoopDoesNotAllocate) {
   Eigen::MatrixXd H = adaptive_test::b1Matrix(adaptive_test::kMach03B1);
   Eigen::VectorXd e = Eigen::VectorXd::Constant(2, 0.1), u(2), up = Eigen::VectorXd::Constant(2, 20),
                   lo = Eigen::VectorXd::Constant(2, -20);
-  adaptive_test::CountAllocations count;
+  testsupport::CountAllocations count;
   for (int k = 0; k < 100; ++k) {
     H(0, 0) += 1e-6;
     pi.setStepResponse(H);

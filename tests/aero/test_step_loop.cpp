@@ -27,7 +27,7 @@ TEST(StepLoop, AcAllocatesNothingPerStep) {
   const double h = m->baseStep();
   std::size_t allocations = 0;
   {
-    aero_test::CountAllocations count;
+    testsupport::CountAllocations count;
     for (std::int64_t n = 0; n < 400; ++n) {
       const double t = n * h;
       m->outputs({t, true, n});

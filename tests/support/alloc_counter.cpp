@@ -1,4 +1,8 @@
+// glibc only: interpose malloc/calloc/realloc (operator new and Eigen's aligned_malloc go through
+// malloc) and forward to the real allocator.
 #include "alloc_counter.hpp"
+
+#include <cstdlib>
 
 extern "C" {
 void* __libc_malloc(std::size_t);
@@ -26,8 +30,8 @@ void* realloc(void* p, std::size_t n) {
 }
 }
 
-namespace aero_test {
+namespace testsupport {
+std::size_t allocationCount() { return g_count; }
 CountAllocations::CountAllocations() : start_(g_count) { ++g_depth; }
 CountAllocations::~CountAllocations() { --g_depth; }
-std::size_t CountAllocations::count() const { return g_count - start_; }
-}  // namespace aero_test
+}  // namespace testsupport

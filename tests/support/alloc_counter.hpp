@@ -1,10 +1,10 @@
 // Counts heap allocations made by this thread while a CountAllocations object is alive, so tests
-// can assert that a step loop allocates nothing. Link alloc_counter.cpp into the test.
+// can assert that a step loop allocates nothing. Shared by the test areas: list ${SUPERBLOCK_TEST_SUPPORT}/alloc_counter.cpp in SOURCES.
 #pragma once
 
 #include <cstddef>
 
-namespace adaptive_test {
+namespace testsupport {
 
 std::size_t allocationCount();  // allocations seen while counting was on
 
@@ -18,4 +18,4 @@ class CountAllocations {
   std::size_t start_;
 };
 
-}  // namespace adaptive_test
+}  // namespace testsupport
