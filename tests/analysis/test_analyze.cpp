@@ -57,6 +57,8 @@ const Table kTables[] = {
       {"-.00076556", "-.0006870", ".032288744", "-.0032368"}}},
 };
 
+void PrintTo(const Table& t, std::ostream* os) { *os << t.name; }
+
 class AppendixATables : public ::testing::TestWithParam<Table> {};
 
 TEST_P(AppendixATables, DifferenceEquationToThePrintedDigits) {
@@ -150,6 +152,49 @@ TEST(Analyze, CliPrintsJsonWithTheSameResults) {
   const Printed b1 = printed("-.3178785");
   EXPECT_NEAR(j.at("H").at(1).at(0).get<double>(), b1.value, b1.tol);
   EXPECT_EQ(j.at("model").at("A").size(), 4u);
+}
+
+}  // namespace
+
+namespace {
+
+using superblock::analysis::analyzePlant;
+
+TEST(Analyze, AnalyticZerosAndRanks) {
+  // G(s) = 1/(s+1) + 1/(s+3) = 2 (s + 2) / ((s+1)(s+3)): one zero at -2.
+  Eigen::MatrixXd A(2, 2), B(2, 1), C(1, 2), D = Eigen::MatrixXd::Zero(1, 1);
+  A << -1, 0, 0, -3;
+  B << 1, 1;
+  C << 1, 1;
+  auto p = analyzePlant(A, B, C, D, 0.1);
+  ASSERT_EQ(p.zeros.size(), 1u);
+  EXPECT_NEAR(p.zeros[0].real(), -2.0, 1e-12);
+  EXPECT_NEAR(p.zeros[0].imag(), 0.0, 1e-12);
+  EXPECT_EQ(p.controllability_rank, 2);
+  EXPECT_EQ(p.observability_rank, 2);
+  EXPECT_EQ(p.augmented_rank, 3);  // no zero at the origin: full rank n + m
+  // The ZOH model's zero, by hand: Phi = diag(e^-T, e^-3T), Psi = (1 - e^-T, (1 - e^-3T) / 3);
+  // C (zI - Phi)^-1 Psi = 0  <=>  psi1 (z - p2) + psi2 (z - p1) = 0.
+  const double T = 0.1, p1 = std::exp(-T), p2 = std::exp(-3 * T);
+  const double s1 = 1 - p1, s2 = (1 - p2) / 3;
+  ASSERT_EQ(p.discrete_zeros.size(), 1u);
+  EXPECT_NEAR(p.discrete_zeros[0].real(), (s1 * p2 + s2 * p1) / (s1 + s2), 1e-12);
+  // Uncontrollable and unobservable versions lose a rank each.
+  B << 1, 0;
+  p = analyzePlant(A, B, C, D, 0.1);
+  EXPECT_EQ(p.controllability_rank, 1);
+  B << 1, 1;
+  C << 1, 0;
+  p = analyzePlant(A, B, C, D, 0.1);
+  EXPECT_EQ(p.observability_rank, 1);
+  // A non-square plant has no zeros computed, and says so.
+  Eigen::MatrixXd C2(2, 2);
+  C2.setIdentity();
+  p = analyzePlant(A, B, C2, Eigen::MatrixXd::Zero(2, 1), 0.1);
+  EXPECT_FALSE(p.square);
+  EXPECT_TRUE(p.zeros.empty());
+  EXPECT_THROW(superblock::analysis::transmissionZeros(A, B, C2, Eigen::MatrixXd::Zero(2, 1)),
+               superblock::Error);
 }
 
 }  // namespace

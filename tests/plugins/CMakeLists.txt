@@ -1,0 +1,16 @@
+# Broken plugins, each in its own folder so that a test can point --plugin-path at exactly one.
+set(_fixture_root "${PROJECT_BINARY_DIR}/test-plugins")
+set(_fixture_targets "")
+foreach(name wrong_api duplicate throws)
+  superblock_add_plugin(fixture_${name} METADATA fixtures/${name}.json SOURCES fixtures/${name}.cpp)
+  set_target_properties(fixture_${name} PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${_fixture_root}/${name}")
+  list(APPEND _fixture_targets fixture_${name})
+endforeach()
+# A "shared library" that is not one.
+file(MAKE_DIRECTORY "${_fixture_root}/corrupt")
+file(WRITE "${_fixture_root}/corrupt/libcorrupt.so" "this is not an ELF file\n")
+
+superblock_add_test(test_plugin_loading SOURCES test_plugin_loading.cpp ../cli/cli_helpers.cpp
+  PLUGINS superblock superblock_std ${_fixture_targets})
+target_include_directories(test_plugin_loading PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../cli")
+target_compile_definitions(test_plugin_loading PRIVATE FIXTURE_PLUGIN_ROOT="${_fixture_root}")
