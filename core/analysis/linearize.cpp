@@ -383,6 +383,11 @@ std::vector<std::complex<double>> eigenvaluesByModulus(const Eigen::MatrixXd& A)
   if (es.info() != Eigen::Success)
     throw Error(ErrorCode::Numerical, {}, "the eigenvalue iteration did not converge");
   for (Eigen::Index i = 0; i < es.eigenvalues().size(); ++i) v.push_back(es.eigenvalues()[i]);
+  sortByModulus(v);
+  return v;
+}
+
+void sortByModulus(std::vector<std::complex<double>>& v) {
   // Conjugates differ in modulus by rounding only: compare moduli with a tolerance, then imag.
   std::sort(v.begin(), v.end(), [](const auto& a, const auto& b) {
     const double ma = std::abs(a), mb = std::abs(b);
@@ -390,7 +395,6 @@ std::vector<std::complex<double>> eigenvaluesByModulus(const Eigen::MatrixXd& A)
     if (a.real() != b.real()) return a.real() < b.real();
     return a.imag() < b.imag();
   });
-  return v;
 }
 
 }  // namespace superblock::analysis

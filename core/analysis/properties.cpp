@@ -12,12 +12,7 @@ namespace superblock::analysis {
 namespace {
 
 std::vector<std::complex<double>> sorted(std::vector<std::complex<double>> v) {
-  std::sort(v.begin(), v.end(), [](const auto& a, const auto& b) {
-    const double ma = std::abs(a), mb = std::abs(b);
-    if (std::abs(ma - mb) > 1e-12 * std::max(1.0, std::max(ma, mb))) return ma < mb;
-    if (a.real() != b.real()) return a.real() < b.real();
-    return a.imag() < b.imag();
-  });
+  sortByModulus(v);
   return v;
 }
 

@@ -47,5 +47,7 @@ LinearModel linearize(const DiagramNode& diagram, Model& model, const LinearizeO
 
 // Eigenvalues sorted by modulus (then by argument), as complex numbers.
 std::vector<std::complex<double>> eigenvaluesByModulus(const Eigen::MatrixXd& A);
+// The order used for every printed set of roots and zeros: by modulus, then real, then imaginary part.
+void sortByModulus(std::vector<std::complex<double>>& v);
 
 }  // namespace superblock::analysis
