@@ -171,6 +171,18 @@ class Linearizer {
     std::vector<Slice> u, y;
     rootPorts(u, y, lm);
     std::vector<Slice> x = continuousStates(lm, allBlocks());
+    continuousJacobian(x, u, y, lm, [&](const StepContext& stage) {
+      m_.outputs(stage);
+      m_.derivatives(stage);
+    });
+    return lm;
+  }
+
+  // A, B, C, D = d(dx, y)/d(x, u) by central differences about the point at opt_.at, with
+  // `evaluate` running the outputs and derivatives of the blocks concerned at a solver stage.
+  template <class Evaluate>
+  void continuousJacobian(const std::vector<Slice>& x, const std::vector<Slice>& u,
+                          const std::vector<Slice>& y, LinearModel& lm, Evaluate evaluate) {
     const int nx = totalWidth(x), nu = totalWidth(u);
     prepare(n0_);
     m_.outputs(major(n0_));
@@ -180,8 +192,7 @@ class Linearizer {
     auto f = [&](const Eigen::VectorXd& v) {
       write(x, v, 0);
       write(u, v, nx);
-      m_.outputs(stage);
-      m_.derivatives(stage);
+      evaluate(stage);
       Eigen::VectorXd r(nx + totalWidth(y));
       r << read(dx), read(y);
       return r;
@@ -190,7 +201,6 @@ class Linearizer {
     v0 << read(x), read(u);
     split(jacobian(f, v0, opt_.delta), nx, nu, nx, lm);
     f(v0);
-    return lm;
   }
 
   LinearModel sampled() {
@@ -291,16 +301,7 @@ class Linearizer {
     std::vector<Slice> u = selectPorts(ins, opt_.inputs, "input", lm.inputs);
     std::vector<Slice> y = selectPorts(outs, opt_.outputs, "output", lm.outputs);
     std::vector<Slice> x = continuousStates(lm, inner);
-    const int nx = totalWidth(x), nu = totalWidth(u);
-
-    prepare(n0_);
-    m_.outputs(major(n0_));
-    const StepContext stage{opt_.at, false, n0_};
-    std::vector<Slice> dx = x;
-    for (Slice& s : dx) s.store = &m_.stateDerivatives();
-    auto f = [&](const Eigen::VectorXd& v) {
-      write(x, v, 0);
-      write(u, v, nx);
+    continuousJacobian(x, u, y, lm, [&](const StepContext& stage) {
       for (int i : inner) {
         ModelBlock& b = m_.block(i);
         if (!b.sample_time.isContinuous()) continue;
@@ -314,14 +315,7 @@ class Linearizer {
       }
       for (int i : inner)
         if (m_.blocks()[i].nx > 0) m_.block(i).block->derivatives(stage);
-      Eigen::VectorXd r(nx + totalWidth(y));
-      r << read(dx), read(y);
-      return r;
-    };
-    Eigen::VectorXd v0(nx + nu);
-    v0 << read(x), read(u);
-    split(jacobian(f, v0, opt_.delta), nx, nu, nx, lm);
-    f(v0);
+    });
     return lm;
   }
 
