@@ -16,28 +16,6 @@ using thesis_test::scenario;
 
 constexpr double kR0 = 0.5;  // fault detector threshold, Table 4-3
 
-double maxOver(const thesis_test::Run& r, const std::string& col, double t0, double t1) {
-  const auto& t = r.col("time");
-  const auto& v = r.col(col);
-  double m = -1e300;
-  for (std::size_t k = 0; k < t.size(); ++k)
-    if (t[k] >= t0 - 1e-9 && t[k] <= t1 + 1e-9) m = std::max(m, v[k]);
-  return m;
-}
-
-double meanOver(const thesis_test::Run& r, const std::string& col, double t0, double t1) {
-  const auto& t = r.col("time");
-  const auto& v = r.col(col);
-  double s = 0;
-  int n = 0;
-  for (std::size_t k = 0; k < t.size(); ++k)
-    if (t[k] >= t0 - 1e-9 && t[k] <= t1 + 1e-9) {
-      s += v[k];
-      ++n;
-    }
-  return s / n;
-}
-
 double firstAbove(const thesis_test::Run& r, const std::string& col, double level, double t0) {
   const auto& t = r.col("time");
   const auto& v = r.col(col);
@@ -63,7 +41,7 @@ TEST(Adaptive, NoChangeTracksAsNominal) {
   expectBothCriteria(r);
   // "Their average values remain close to the actual parameters" (Figures 5-34..5-40).
   for (int k = 0; k < 4; ++k)
-    EXPECT_NEAR(meanOver(r, "H_estimate[" + std::to_string(k) + "]", 2.0, 10.0), kH[0][k],
+    EXPECT_NEAR(r.mean("H_estimate[" + std::to_string(k) + "]", 2.0, 10.0), kH[0][k],
                 0.15 * std::abs(kH[0][k])) << "h element " << k;
 }
 
@@ -71,8 +49,8 @@ TEST(Adaptive, DiffersFromThesisNoChangeFaultDetectorCrossesR0) {
   // Figure 5-33: r(kT) "remains at all times below the selected threshold". Ours crosses r0
   // after the abrupt reversals of our command (first near 3 s) although nothing changed.
   const auto& r = scenario("adaptive_no_change");
-  EXPECT_GT(maxOver(r, "fault_r", 0.0, 10.0), kR0);
-  EXPECT_LT(meanOver(r, "fault_r", 2.0, 10.0), kR0) << "but not persistently";
+  EXPECT_GT(r.max("fault_r", 0.0, 10.0), kR0);
+  EXPECT_LT(r.mean("fault_r", 2.0, 10.0), kR0) << "but not persistently";
 }
 
 // ---- 5.3.3 plant parameter change ----
@@ -120,8 +98,8 @@ TEST(AdaptiveNoise, NoChangeWithNoiseKeepsTrackingAndBiasesTheFaultSignal) {
   ASSERT_TRUE(r.complete()) << r.dir;
   expectBothCriteria(r);
   // Figure 5-50: the mean of r(kT) shifts from about zero to about -0.5 (colored noise bias).
-  EXPECT_LT(meanOver(r, "fault_r", 3.0, 10.0), -0.2);
-  EXPECT_GT(meanOver(scenario("adaptive_no_change"), "fault_r", 3.0, 10.0), 0.0);
+  EXPECT_LT(r.mean("fault_r", 3.0, 10.0), -0.2);
+  EXPECT_GT(scenario("adaptive_no_change").mean("fault_r", 3.0, 10.0), 0.0);
 }
 
 TEST(AdaptiveNoise, DiffersFromThesisUnscaledHoldsAndScaledDegrades) {

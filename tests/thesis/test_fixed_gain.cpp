@@ -21,18 +21,6 @@ using thesis_test::kCriterionFrom;
 using thesis_test::performanceIndex;
 using thesis_test::scenario;
 
-double rms(const thesis_test::Run& r, const std::string& col, double t0, double t1) {
-  const auto& t = r.col("time");
-  const auto& v = r.col(col);
-  double s = 0;
-  int n = 0;
-  for (std::size_t k = 0; k < t.size(); ++k)
-    if (t[k] >= t0 && t[k] <= t1) {
-      s += v[k] * v[k];
-      ++n;
-    }
-  return std::sqrt(s / n);
-}
 
 TEST(FixedGain, ParameterChangeKeepsGammaButViolatesPitchRate) {
   const auto& r = scenario("fixed_gain_parameter_change");
@@ -65,7 +53,7 @@ TEST_P(FixedGainNoise, RaisesSurfaceRateActivity) {
   ASSERT_TRUE(noisy.complete()) << noisy.dir;
   for (int i = 0; i < 2; ++i) {
     const std::string col = "surface_rates[" + std::to_string(i) + "]";
-    EXPECT_GT(rms(noisy, col, 0.5, 10.0), 4.0 * rms(clean, col, 0.5, 10.0)) << col;
+    EXPECT_GT(noisy.rms(col, 0.5, 10.0), 4.0 * clean.rms(col, 0.5, 10.0)) << col;
   }
 }
 

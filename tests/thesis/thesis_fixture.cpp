@@ -32,13 +32,39 @@ const nlohmann::json& Run::metrics(const std::string& path) const {
   return m.at(path);
 }
 
-double Run::maxAbs(const std::string& name, double t0, double t1) const {
+std::vector<double> Run::window(const std::string& name, double t0, double t1) const {
   const auto& t = col("time");
   const auto& v = col(name);
-  double m = 0.0;
+  std::vector<double> out;
   for (std::size_t k = 0; k < t.size(); ++k)
-    if (t[k] >= t0 - 1e-9 && t[k] <= t1 + 1e-9) m = std::max(m, std::abs(v[k]));
+    if (t[k] >= t0 - 1e-9 && t[k] <= t1 + 1e-9) out.push_back(v[k]);
+  return out;
+}
+
+double Run::maxAbs(const std::string& name, double t0, double t1) const {
+  double m = 0.0;
+  for (double x : window(name, t0, t1)) m = std::max(m, std::abs(x));
   return m;
+}
+
+double Run::max(const std::string& name, double t0, double t1) const {
+  double m = -1e300;
+  for (double x : window(name, t0, t1)) m = std::max(m, x);
+  return m;
+}
+
+double Run::mean(const std::string& name, double t0, double t1) const {
+  const auto w = window(name, t0, t1);
+  double s = 0;
+  for (double x : w) s += x;
+  return s / static_cast<double>(w.size());
+}
+
+double Run::rms(const std::string& name, double t0, double t1) const {
+  const auto w = window(name, t0, t1);
+  double s = 0;
+  for (double x : w) s += x * x;
+  return std::sqrt(s / static_cast<double>(w.size()));
 }
 
 double Run::valueAt(const std::string& name, double tq) const {

@@ -25,8 +25,12 @@ struct Run {
   double tEnd() const { return col("time").back(); }
   // run.json metrics of a block path, e.g. "ac/elevator/monitor".
   const nlohmann::json& metrics(const std::string& path) const;
-  // Largest |v| of a column over t in [t0, t1].
-  double maxAbs(const std::string& name, double t0 = -1e9, double t1 = 1e9) const;
+  // The samples of a column with t in [t0, t1] (1e-9 s slack), and statistics over them.
+  std::vector<double> window(const std::string& name, double t0, double t1) const;
+  double maxAbs(const std::string& name, double t0 = -1e9, double t1 = 1e9) const;  // largest |v|
+  double max(const std::string& name, double t0, double t1) const;
+  double mean(const std::string& name, double t0, double t1) const;
+  double rms(const std::string& name, double t0, double t1) const;
   double valueAt(const std::string& name, double t) const;  // nearest logged sample
 };
 
