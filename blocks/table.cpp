@@ -2,6 +2,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -55,11 +56,14 @@ bool parseNumber(const std::string& field, double& value) {
 // Reads a CSV table: optional header line, then rows of numbers, first column time.
 Eigen::MatrixXd readCsv(const Params& p) {
   const std::string& file = p.string("file");
+  std::error_code ec;
+  const bool is_dir = std::filesystem::is_directory(file, ec);  // opens fine, then reads nothing
   std::ifstream in(file);
-  if (!in) {
+  if (!in || is_dir) {
     Location where = p.value("file").where;
     where.block_path = p.blockLocation().block_path;
-    throw Error(ErrorCode::Io, where, "cannot read table file '" + file + "'");
+    throw Error(ErrorCode::Io, where, "cannot read table file '" + file + "'" +
+                                          (is_dir ? ": it is a directory; expected a CSV file" : ""));
   }
   const std::string prefix = "table file '" + file + "': ";
   std::vector<std::vector<double>> rows;

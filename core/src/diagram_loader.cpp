@@ -4,9 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
-#include <regex>
 #include <set>
 
+#include "expression.hpp"
 #include "loader_json.hpp"
 #include "loader_values.hpp"
 #include "loader_variables.hpp"
@@ -408,8 +408,7 @@ class Loader {
       throw Error(ErrorCode::ParamKind, where,
                   "a block must be an object with \"id\" and \"type\", got " + jsonTypeName(b));
     const std::string& id = requireString(b, "id", where, "a block");
-    static const std::regex id_pattern("[A-Za-z_][A-Za-z0-9_-]*");
-    if (!std::regex_match(id, id_pattern))
+    if (!detail::isIdentifier(id, /*allow_dash=*/true))
       throw Error(ErrorCode::ParamValue, src.at(rel + "/id"),
                   "block id '" + id + "' must match [A-Za-z_][A-Za-z0-9_-]*");
     if (auto [it, fresh] = ids.emplace(id, src.prefix + rel); !fresh)

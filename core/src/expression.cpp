@@ -1,9 +1,10 @@
 #include "expression.hpp"
 
+#include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <deque>
 #include <numbers>
-#include <regex>
 #include <vector>
 
 #include <muParser.h>
@@ -76,9 +77,18 @@ double evaluateExpression(const std::string& text, const Scope& scope, const Loc
                   "expression " + quoted + " uses '" + name + "', which is " + shapeOf(it->second) +
                       "; only scalar variables can appear in an expression (a vector or matrix "
                       "variable may be given alone as a whole parameter value)");
+    // muparser reads a literal that overflows a double ("1e400") as a name.
+    char* end = nullptr;
+    std::strtod(name.c_str(), &end);
+    if (!name.empty() && (std::isdigit(static_cast<unsigned char>(name[0])) || name[0] == '.') &&
+        end == name.c_str() + name.size())
+      throw Error(ErrorCode::ParamValue, where,
+                  "number " + name + " in expression " + quoted +
+                      " is out of the range of a double (|x| < 1.8e308); expected a finite number");
     std::vector<std::string> candidates;
     for (const auto& [n, v] : scope) candidates.push_back(n);
-    for (const auto& [n, c] : parser.GetConst()) candidates.push_back(n);
+    for (const auto& [n, c] : parser.GetConst())
+      if (n.rfind('_', 0) != 0) candidates.push_back(n);  // not muparser's _pi, _e
     for (const auto& [n, f] : parser.GetFunDef()) candidates.push_back(n);
     throw Error(ErrorCode::UnknownVariable, where,
                 "unknown variable '" + name + "' in expression " + quoted +
@@ -111,9 +121,17 @@ std::set<std::string> expressionNames(const std::string& text) {
   return {unknown.names.begin(), unknown.names.end()};
 }
 
+bool isIdentifier(const std::string& s, bool allow_dash) {
+  if (s.empty()) return false;
+  auto alpha = [](char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_'; };
+  if (!alpha(s[0])) return false;
+  for (char c : s)
+    if (!alpha(c) && !(c >= '0' && c <= '9') && !(allow_dash && c == '-')) return false;
+  return true;
+}
+
 bool isExpressionName(const std::string& name) {
-  static const std::regex identifier("[A-Za-z_][A-Za-z0-9_]*");
-  if (!std::regex_match(name, identifier)) return false;
+  if (!isIdentifier(name)) return false;
   static const mu::Parser reference;
   return reference.GetFunDef().count(name) == 0;
 }

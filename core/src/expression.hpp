@@ -20,6 +20,11 @@ double evaluateExpression(const std::string& text, const Scope& scope, const Loc
 // a malformed expression yields the names seen before the error (evaluation reports the error).
 std::set<std::string> expressionNames(const std::string& text);
 
+// [A-Za-z_][A-Za-z0-9_]* (with '-' also allowed after the first character when `allow_dash`).
+// A loop, not std::regex: libstdc++'s regex recurses once per character and overflows the stack
+// on long inputs (a 100 kB id crashed the loader).
+bool isIdentifier(const std::string& s, bool allow_dash = false);
+
 // Whether `name` can be bound as a muparser variable: an identifier that is not a muparser
 // built-in function or operator name.
 bool isExpressionName(const std::string& name);

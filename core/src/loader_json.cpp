@@ -129,6 +129,18 @@ Json parseJsonText(const std::string& text, const std::string& file) {
     throw Error(ErrorCode::Json, {file, "", ""},
                 "invalid JSON at line " + std::to_string(line) + ", column " +
                     std::to_string(column) + ": " + stripNlohmannPrefix(e.what()));
+  } catch (const nlohmann::json::out_of_range& e) {
+    // "number overflow parsing '1e400'": no byte offset, so locate the literal in the text.
+    const std::string what = e.what();
+    const auto q1 = what.find('\''), q2 = what.rfind('\'');
+    const std::string literal = q1 != std::string::npos && q2 > q1 ? what.substr(q1 + 1, q2 - q1 - 1) : "";
+    const auto at = literal.empty() ? std::string::npos : text.find(literal);
+    if (e.id != 406 || at == std::string::npos)
+      throw Error(ErrorCode::Json, {file, "", ""}, "invalid JSON: " + stripNlohmannPrefix(what));
+    const auto [line, column] = lineColumn(text, at);
+    throw Error(ErrorCode::Json, {file, "", ""},
+                "invalid JSON at line " + std::to_string(line) + ", column " + std::to_string(column) +
+                    ": number " + literal + " is out of the range of a double (|x| < 1.8e308)");
   } catch (const nlohmann::json::exception& e) {
     throw Error(ErrorCode::Json, {file, "", ""}, "invalid JSON: " + stripNlohmannPrefix(e.what()));
   }

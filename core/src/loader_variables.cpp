@@ -143,7 +143,14 @@ Env evaluateVariables(const std::vector<VariableDef>& defs) {
       if (d.ready_flat) env.flat.insert(d.name);
       continue;
     }
-    const Numeric n = evalNumeric(d.numeric, env, d.where, d.source);
+    Numeric n;
+    try {
+      n = evalNumeric(d.numeric, env, d.where, d.source);
+    } catch (const Error& e) {
+      // An override's error must say it came from the command line, not from the file.
+      if (d.source.rfind("--set ", 0) != 0) throw;
+      throw Error(e.code(), e.where(), d.source + ": " + e.message());
+    }
     Variable v;
     v.number = n.m;
     v.where = d.where;

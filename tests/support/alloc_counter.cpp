@@ -1,19 +1,40 @@
-// glibc only: interpose malloc/calloc/realloc (operator new and Eigen's aligned_malloc go through
-// malloc) and forward to the real allocator.
+// Counts allocations made by this thread while counting is on.
+// glibc: interpose malloc/calloc/realloc (operator new and Eigen's aligned_malloc go through
+// malloc) and forward to the real allocator. Under AddressSanitizer, which owns malloc, the
+// sanitizer's allocation hook counts instead (interposing would hand ASan foreign pointers).
 #include "alloc_counter.hpp"
 
 #include <cstdlib>
 
-extern "C" {
-void* __libc_malloc(std::size_t);
-void* __libc_calloc(std::size_t, std::size_t);
-void* __libc_realloc(void*, std::size_t);
-}
+#if defined(__SANITIZE_ADDRESS__)
+#define SUPERBLOCK_ALLOC_COUNTER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define SUPERBLOCK_ALLOC_COUNTER_ASAN 1
+#endif
+#endif
 
 namespace {
 thread_local int g_depth = 0;
 thread_local std::size_t g_count = 0;
 }  // namespace
+
+#ifdef SUPERBLOCK_ALLOC_COUNTER_ASAN
+#include <sanitizer/allocator_interface.h>
+
+namespace {
+void onMalloc(const volatile void*, std::size_t) {
+  if (g_depth > 0) ++g_count;
+}
+void onFree(const volatile void*) {}
+const int g_installed = __sanitizer_install_malloc_and_free_hooks(onMalloc, onFree);
+}  // namespace
+#else
+extern "C" {
+void* __libc_malloc(std::size_t);
+void* __libc_calloc(std::size_t, std::size_t);
+void* __libc_realloc(void*, std::size_t);
+}
 
 extern "C" {
 void* malloc(std::size_t n) {
@@ -29,6 +50,7 @@ void* realloc(void* p, std::size_t n) {
   return __libc_realloc(p, n);
 }
 }
+#endif
 
 namespace testsupport {
 std::size_t allocationCount() { return g_count; }

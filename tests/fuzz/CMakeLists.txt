@@ -1,0 +1,21 @@
+# libFuzzer targets (clang only): configure with -DSUPERBLOCK_FUZZ=ON and
+# CMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link,address,undefined so that the engine and the plugins
+# are instrumented too; scripts/fuzz.sh does all of it in build-fuzz.
+option(SUPERBLOCK_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+if(NOT SUPERBLOCK_FUZZ)
+  return()
+endif()
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "SUPERBLOCK_FUZZ needs clang (libFuzzer), not ${CMAKE_CXX_COMPILER_ID}")
+endif()
+
+foreach(target fuzz_diagram fuzz_table)
+  add_executable(${target} ${target}.cpp)
+  target_link_libraries(${target} PRIVATE superblock_core)
+  target_compile_options(${target} PRIVATE -fsanitize=fuzzer)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+  target_compile_definitions(${target} PRIVATE
+    SUPERBLOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SUPERBLOCK_PLUGIN_DIR="${SUPERBLOCK_PLUGIN_OUTPUT_DIR}")
+  add_dependencies(${target} superblock_std superblock_aero superblock_adaptive)
+endforeach()

@@ -1,0 +1,25 @@
+# Reliability: the invalid-input corpus through the CLI, determinism, scale, numerical health of
+# the adaptive kernels, and the flagship step loop under a counting allocator.
+set(_cli_helpers "${PROJECT_SOURCE_DIR}/tests/cli/cli_helpers.cpp")
+
+superblock_add_test(test_invalid_corpus SOURCES test_invalid_corpus.cpp ${_cli_helpers}
+  PLUGINS superblock superblock_std superblock_aero superblock_adaptive)
+target_include_directories(test_invalid_corpus PRIVATE "${PROJECT_SOURCE_DIR}/tests/cli")
+
+superblock_add_test(test_determinism SOURCES test_determinism.cpp ${_cli_helpers}
+  LIBS Qt6::Core
+  PLUGINS superblock superblock_std superblock_aero superblock_adaptive
+  PROPERTIES LABELS "slow_under_asan")
+target_include_directories(test_determinism PRIVATE "${PROJECT_SOURCE_DIR}/tests/cli")
+
+superblock_add_test(test_scale SOURCES test_scale.cpp
+  PLUGINS superblock_std superblock_aero superblock_adaptive)
+
+superblock_add_test(test_flagship_no_alloc
+  SOURCES test_flagship_no_alloc.cpp ${SUPERBLOCK_TEST_SUPPORT}/alloc_counter.cpp
+  PLUGINS superblock_std superblock_aero superblock_adaptive)
+
+superblock_add_test(test_numerical_health
+  SOURCES test_estimator_health.cpp test_condition_bound.cpp
+  LIBS superblock_adaptive_kernels
+  PROPERTIES LABELS "slow_under_asan")

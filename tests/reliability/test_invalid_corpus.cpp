@@ -1,0 +1,98 @@
+// The invalid-input corpus (tests/data/invalid/): every case goes through the CLI and must exit with
+// the recorded code (2: invalid input) and a message that names the file, the JSON pointer or block
+// path, and what was expected (the .expect file's "contains", checked verbatim).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_helpers.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kCorpus = fs::path(SUPERBLOCK_SOURCE_DIR) / "tests" / "data" / "invalid";
+
+std::string shellQuote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+// The case file next to an .expect: same stem, any extension but .expect.
+fs::path caseFile(const fs::path& expect) {
+  for (const auto& e : fs::directory_iterator(kCorpus))
+    if (e.path().stem() == expect.stem() && e.path().extension() != ".expect") return e.path();
+  return {};
+}
+
+std::string substitute(std::string s, const fs::path& file) {
+  auto replace = [&s](const std::string& key, const std::string& value) {
+    for (auto p = s.find(key); p != std::string::npos; p = s.find(key, p + value.size()))
+      s.replace(p, key.size(), value);
+  };
+  replace("{file}", file.string());
+  replace("{dir}", kCorpus.string());
+  return s;
+}
+
+std::vector<fs::path> expectFiles() {
+  std::vector<fs::path> out;
+  for (const auto& e : fs::directory_iterator(kCorpus))
+    if (e.path().extension() == ".expect") out.push_back(e.path());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+bool isLocation(const std::string& s) { return s.rfind("/", 0) == 0 || s.rfind("block '", 0) == 0; }
+bool isFileName(const std::string& s) {
+  for (const char* ext : {".json", ".csv", ".txt", ".dat"})
+    if (s.size() > std::string(ext).size() && s.compare(s.size() - std::string(ext).size(), std::string::npos, ext) == 0)
+      return true;
+  return false;
+}
+
+TEST(InvalidCorpus, HasAtLeastSixtyCases) { EXPECT_GE(expectFiles().size(), 60u); }
+
+TEST(InvalidCorpus, EveryCaseFileHasAnExpectation) {
+  for (const auto& e : fs::directory_iterator(kCorpus)) {
+    if (!e.is_regular_file() || e.path().extension() == ".expect") continue;
+    fs::path expect = e.path();
+    expect.replace_extension(".expect");
+    EXPECT_TRUE(fs::exists(expect)) << e.path() << " has no .expect beside it";
+  }
+}
+
+TEST(InvalidCorpus, EveryCaseFailsWithAPreciseMessage) {
+  for (const fs::path& expect_path : expectFiles()) {
+    SCOPED_TRACE(expect_path.filename().string());
+    std::ifstream in(expect_path);
+    const nlohmann::json expect = nlohmann::json::parse(in);
+    const fs::path file = caseFile(expect_path);
+    ASSERT_FALSE(file.empty()) << "no case file for " << expect_path;
+
+    // The convention: a file name, a location, and the expected text.
+    const auto contains = expect.at("contains").get<std::vector<std::string>>();
+    EXPECT_TRUE(std::any_of(contains.begin(), contains.end(), isFileName)) << "contains names no file";
+    EXPECT_TRUE(std::any_of(contains.begin(), contains.end(), isLocation)) << "contains names no pointer or block";
+    EXPECT_GE(contains.size(), 3u);
+    if (expect.contains("schema")) EXPECT_TRUE(expect["schema"].is_boolean());
+
+    std::string args;
+    for (const auto& a : expect.at("args")) args += " " + shellQuote(substitute(a.get<std::string>(), file));
+    const sbtest::Outcome out = sbtest::superblock(args);
+    EXPECT_EQ(out.exit_code, expect.value("exit", 2)) << out.output;
+    EXPECT_EQ(out.output.find("internal error"), std::string::npos) << out.output;
+    for (const std::string& c : contains)
+      EXPECT_NE(out.output.find(substitute(c, file)), std::string::npos)
+          << "missing '" << c << "' in:\n" << out.output;
+  }
+}
+
+}  // namespace
