@@ -215,7 +215,7 @@ class Loader {
     for (const auto& d : declared) names.push_back(d.name);
     for (const auto& [name, text] : options_.set) {
       auto it = std::find_if(declared.begin(), declared.end(),
-                             [&](const VariableDef& d) { return d.name == name; });
+                             [&n = name](const VariableDef& d) { return d.name == n; });
       if (it == declared.end())
         throw Error(ErrorCode::UnknownVariable, src.at("/variables"),
                     "--set " + name + "=" + text + ": the diagram has no variable '" + name + "'" +
@@ -564,7 +564,7 @@ class Loader {
         if (key == "sample_time") continue;
         const Location w = loc(childPointer("/params", key));
         auto it = std::find_if(declared.begin(), declared.end(),
-                               [&](const VariableDef& v) { return v.name == key; });
+                               [&k = key](const VariableDef& v) { return v.name == k; });
         if (it == declared.end())
           throw Error(ErrorCode::UnknownKey, w,
                       "unknown parameter '" + key + "' of SuperBlock '" + node.id +
