@@ -131,7 +131,8 @@ bool isIdentifier(const std::string& s, bool allow_dash) {
 }
 
 bool isExpressionName(const std::string& name) {
-  if (!isIdentifier(name)) return false;
+  // muparser throws (a mu::ParserError, not a std::exception) on longer names in DefineVar.
+  if (!isIdentifier(name) || name.size() > static_cast<std::size_t>(mu::MaxLenIdentifier)) return false;
   static const mu::Parser reference;
   return reference.GetFunDef().count(name) == 0;
 }

@@ -25,8 +25,8 @@ std::set<std::string> expressionNames(const std::string& text);
 // on long inputs (a 100 kB id crashed the loader).
 bool isIdentifier(const std::string& s, bool allow_dash = false);
 
-// Whether `name` can be bound as a muparser variable: an identifier that is not a muparser
-// built-in function or operator name.
+// Whether `name` can be bound as a muparser variable: an identifier of at most 100 characters
+// (muparser's limit) that is not a muparser built-in function or operator name.
 bool isExpressionName(const std::string& name);
 
 }  // namespace superblock::detail

@@ -47,7 +47,8 @@ std::vector<VariableDef> parseVariables(const Json& section, const Location& bas
       throw Error(ErrorCode::ParamValue, at(base, ptr),
                   "variable name '" + name +
                       "' cannot be used in expressions: expected an identifier "
-                      "[A-Za-z_][A-Za-z0-9_]* that is not a muparser function name");
+                      "[A-Za-z_][A-Za-z0-9_]* of at most 100 characters that is not a muparser "
+                      "function name");
     VariableDef def;
     def.name = name;
     def.source = "variable '" + name + "'";

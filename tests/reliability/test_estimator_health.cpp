@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdint>
 #include <random>
 #include <string>
@@ -41,11 +42,15 @@ constexpr int kSeeds = 5;
 constexpr int kCheckEvery = 997;  // full P checks (they allocate); D and theta every step
 
 struct Health {
-  double min_d = INFINITY, max_d = 0.0, max_asym = 0.0, min_eig = INFINITY;
+  double min_d = INFINITY, max_d = 0.0, max_asym = 0.0;
   std::int64_t steps = 0;
 };
 
-// Full check of P = U D U': symmetric, Cholesky succeeds, smallest eigenvalue > 0.
+// Full check of P = U D U': U unit upper triangular and finite (with every D_i > 0, checked each
+// step, this makes P positive definite exactly, whatever its conditioning), and the explicit
+// product symmetric and finite. A Cholesky of the explicit product is not a valid test: after
+// noise-free abrupt changes P's condition number exceeds 1/eps (D spans ~15 decades), so the
+// rounded product can fail LLT although the factors are sound -- the reason for the U-D form.
 void checkCovariance(const HagglundEstimator& est, Health& h, const std::string& where) {
   const MatrixXd& U = est.U();
   for (int i = 0; i < kN; ++i) {
@@ -58,11 +63,10 @@ void checkCovariance(const HagglundEstimator& est, Health& h, const std::string&
   const double asym = (P - P.transpose()).cwiseAbs().maxCoeff() / P.cwiseAbs().maxCoeff();
   h.max_asym = std::max(h.max_asym, asym);
   ASSERT_LE(asym, 1e-12) << where;
-  Eigen::LLT<MatrixXd> llt(P);
-  ASSERT_EQ(llt.info(), Eigen::Success) << where << ": P is not positive definite\n" << P;
-  const double ev = Eigen::SelfAdjointEigenSolver<MatrixXd>(P, Eigen::EigenvaluesOnly).eigenvalues()(0);
-  h.min_eig = std::min(h.min_eig, ev);
-  ASSERT_GT(ev, 0.0) << where;
+  // The diagonal of P is a sum of D_k U_ik^2 > 0.
+  VectorXd diag(kN);
+  est.covarianceDiagonal(diag);
+  ASSERT_GT(diag.minCoeff(), 0.0) << where;
 }
 
 Health run(Excitation exc, double noise_deg, std::uint64_t seed) {
@@ -137,12 +141,16 @@ class EstimatorHealth : public testing::TestWithParam<Excitation> {};
 
 TEST_P(EstimatorHealth, CovarianceStaysSymmetricPositiveDefiniteAndFinite) {
   std::int64_t steps = 0;
+  double worst_ratio = 0.0;
   for (double noise : {0.0, 0.01, 0.1, 1.0})
     for (int s = 0; s < kSeeds; ++s) {
       const Health h = run(GetParam(), noise, 1000 + 17 * s);
       if (HasFailure()) return;
       steps += h.steps;
+      worst_ratio = std::max(worst_ratio, h.max_d / h.min_d);
     }
+  RecordProperty("max_D_ratio", std::to_string(worst_ratio));
+  std::printf("%s: largest max(D)/min(D) over the runs %.3g\n", name(GetParam()), worst_ratio);
   EXPECT_EQ(steps, 4LL * kSeeds * kStepsPerCase);
 }
 

@@ -35,9 +35,9 @@ TEST(Scale, TenThousandBlocks) {
     const std::string g = "g" + std::to_string(i), s = "s" + std::to_string(i);
     blocks.push_back({{"id", g}, {"type", "Gain"}, {"params", {{"K", "k"}}}});
     blocks.push_back({{"id", s}, {"type", "Sum"}, {"params", {{"signs", "++"}}}});
-    connections.push_back({(i == 1 ? std::string("c") : "g" + std::to_string(i - 1)) + ".y", g + ".u"});
-    connections.push_back({"s" + std::to_string(i - 1) + ".y", s + ".u1"});
-    connections.push_back({g + ".y", s + ".u2"});
+    connections.push_back(json::array({(i == 1 ? std::string("c") : "g" + std::to_string(i - 1)) + ".y", g + ".u"}));
+    connections.push_back(json::array({"s" + std::to_string(i - 1) + ".y", s + ".u1"}));
+    connections.push_back(json::array({g + ".y", s + ".u2"}));
   }
   ASSERT_EQ(blocks.size(), 10000u);
   const json doc = {{"format", "superblock/1"},
@@ -62,15 +62,15 @@ json level(int d, int depth) {
   json blocks = {{{"id", "u"}, {"type", "Inport"}},
                  {{"id", "g"}, {"type", "Gain"}, {"params", {{"K", "k"}}}},
                  {{"id", "y"}, {"type", "Outport"}}};
-  json connections = {{"u.y", "g.u"}};
+  json connections = json::array({json::array({"u.y", "g.u"})});
   if (d < depth) {
     blocks.push_back({{"id", "next"}, {"type", "SuperBlock"}, {"params", {{"k", "k + 1"}}}, {"diagram", level(d + 1, depth)}});
-    connections.push_back({"g.y", "next.u"});
-    connections.push_back({"next.y", "y.u"});
+    connections.push_back(json::array({"g.y", "next.u"}));
+    connections.push_back(json::array({"next.y", "y.u"}));
   } else {
     blocks.push_back({{"id", "x"}, {"type", "Integrator"}});
-    connections.push_back({"g.y", "x.u"});
-    connections.push_back({"x.y", "y.u"});
+    connections.push_back(json::array({"g.y", "x.u"}));
+    connections.push_back(json::array({"x.y", "y.u"}));
   }
   return {{"format", "superblock/1"}, {"variables", {{"k", 1.0}}}, {"blocks", blocks}, {"connections", connections}};
 }
@@ -83,7 +83,7 @@ TEST(Scale, SuperblocksNestedFiftyDeep) {
                     {"simulation", {{"t_final", 0.5}, {"step", 0.01}}},
                     {"blocks", {{{"id", "one"}, {"type", "Constant"}, {"params", {{"value", 1.0}}}},
                                 {{"id", "top"}, {"type", "SuperBlock"}, {"params", {{"k", 1}}}, {"diagram", level(1, kDepth)}}}},
-                    {"connections", {{"one.y", "top.u"}}},
+                    {"connections", json::array({json::array({"one.y", "top.u"})})},
                     {"log", {{{"signal", "top.y"}, {"name", "y"}}, {{"signal", inner + ".g.y"}, {"name", "inner"}}}}};
   const DiagramNode d = loadDiagram(doc, "nested_50.json", reliability_test::registry());
   const auto model = compile(d, reliability_test::registry());
@@ -97,29 +97,43 @@ TEST(Scale, SuperblocksNestedFiftyDeep) {
   EXPECT_NEAR(lastValue(r, "y"), factorial * 0.5, 1e-9 * factorial);
 }
 
-// Names of any length are checked without recursion (libstdc++'s std::regex overflowed the stack
-// on a 100 kB block id; found while preparing the fuzzer).
+// Block ids of any length are checked without recursion (libstdc++'s std::regex overflowed the
+// stack on a 100 kB id), and a variable name beyond muparser's 100 characters is refused with an
+// Error (muparser threw a non-std exception that aborted the CLI). Both found by this work.
 TEST(Scale, VeryLongNames) {
-  const std::string id(200000, 'g'), var(200000, 'k');
+  const std::string id(200000, 'g');
   json doc = {{"format", "superblock/1"},
-              {"variables", {{var, 3.0}}},
+              {"variables", {{"k", 3.0}}},
               {"simulation", {{"t_final", 0.002}, {"step", 0.001}}},
               {"blocks", {{{"id", "c"}, {"type", "Constant"}, {"params", {{"value", 1.0}}}},
-                          {{"id", id}, {"type", "Gain"}, {"params", {{"K", var + " * 2"}}}}}},
-              {"connections", {{"c.y", id + ".u"}}},
+                          {{"id", id}, {"type", "Gain"}, {"params", {{"K", "k * 2"}}}}}},
+              {"connections", json::array({json::array({"c.y", id + ".u"})})},
               {"log", {{{"signal", id + ".y"}, {"name", "y"}}}}};
   const auto model = compile(loadDiagram(doc, "long.json", reliability_test::registry()), reliability_test::registry());
   const RunResult r = simulate(*model);
   ASSERT_TRUE(r.complete);
   EXPECT_EQ(lastValue(r, "y"), 6.0);
-  doc["blocks"][1]["id"] = id + ".";
-  try {
-    loadDiagram(doc, "long.json", reliability_test::registry());
-    ADD_FAILURE() << "an id with a '.' was accepted";
-  } catch (const Error& e) {
-    EXPECT_EQ(e.code(), ErrorCode::ParamValue);
-    EXPECT_EQ(e.where().pointer, "/blocks/1/id");
-  }
+
+  auto expectError = [](const json& d, ErrorCode code, const std::string& pointer) {
+    try {
+      loadDiagram(d, "long.json", reliability_test::registry());
+      ADD_FAILURE() << "accepted: " << pointer.substr(0, 40);
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), code);
+      EXPECT_EQ(e.where().pointer, pointer);
+    }
+  };
+  json bad_id = doc;
+  bad_id["blocks"][1]["id"] = id + ".";
+  expectError(bad_id, ErrorCode::ParamValue, "/blocks/1/id");
+  const std::string var(101, 'k');
+  json long_var = doc;
+  long_var["variables"] = {{var, 3.0}};
+  expectError(long_var, ErrorCode::ParamValue, "/variables/" + var);
+  json ok_var = doc;  // 100 characters is muparser's limit, and fine
+  ok_var["variables"] = {{std::string(100, 'k'), 3.0}};
+  ok_var["blocks"][1]["params"]["K"] = std::string(100, 'k') + " * 2";
+  EXPECT_NO_THROW(loadDiagram(ok_var, "long.json", reliability_test::registry()));
 }
 
 }  // namespace
