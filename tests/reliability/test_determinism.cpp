@@ -52,7 +52,8 @@ nlohmann::json cases() {
 }
 
 TEST(Determinism, RepeatedRunsAreByteIdentical) {
-  for (const auto& [name, c] : cases().items()) {
+  const nlohmann::json all = cases();
+  for (const auto& [name, c] : all.items()) {
     if (!c.value("repeat", false)) continue;
     const std::string first = runCase(name, c, 1), second = runCase(name, c, 2);
     ASSERT_GT(first.size(), 1000u) << name;

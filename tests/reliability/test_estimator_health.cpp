@@ -142,15 +142,18 @@ class EstimatorHealth : public testing::TestWithParam<Excitation> {};
 TEST_P(EstimatorHealth, CovarianceStaysSymmetricPositiveDefiniteAndFinite) {
   std::int64_t steps = 0;
   double worst_ratio = 0.0;
-  for (double noise : {0.0, 0.01, 0.1, 1.0})
+  for (double noise : {0.0, 0.01, 0.1, 1.0}) {
+    double ratio = 0.0;  // conditioning of P in the factors: reported, not bounded by design
     for (int s = 0; s < kSeeds; ++s) {
       const Health h = run(GetParam(), noise, 1000 + 17 * s);
       if (HasFailure()) return;
       steps += h.steps;
-      worst_ratio = std::max(worst_ratio, h.max_d / h.min_d);
+      ratio = std::max(ratio, h.max_d / h.min_d);
     }
+    std::printf("%s, noise %g deg: largest max(D)/min(D) %.3g\n", name(GetParam()), noise, ratio);
+    worst_ratio = std::max(worst_ratio, ratio);
+  }
   RecordProperty("max_D_ratio", std::to_string(worst_ratio));
-  std::printf("%s: largest max(D)/min(D) over the runs %.3g\n", name(GetParam()), worst_ratio);
   EXPECT_EQ(steps, 4LL * kSeeds * kStepsPerCase);
 }
 
