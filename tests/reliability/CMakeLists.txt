@@ -8,8 +8,7 @@ target_include_directories(test_invalid_corpus PRIVATE "${PROJECT_SOURCE_DIR}/te
 
 superblock_add_test(test_determinism SOURCES test_determinism.cpp ${_cli_helpers}
   LIBS Qt6::Core
-  PLUGINS superblock superblock_std superblock_aero superblock_adaptive
-  PROPERTIES LABELS "slow_under_asan")
+  PLUGINS superblock superblock_std superblock_aero superblock_adaptive)
 target_include_directories(test_determinism PRIVATE "${PROJECT_SOURCE_DIR}/tests/cli")
 
 superblock_add_test(test_scale SOURCES test_scale.cpp
@@ -19,6 +18,8 @@ superblock_add_test(test_flagship_no_alloc
   SOURCES test_flagship_no_alloc.cpp ${SUPERBLOCK_TEST_SUPPORT}/alloc_counter.cpp
   PLUGINS superblock_std superblock_aero superblock_adaptive)
 
+# 10^7 estimator steps of pure arithmetic (~15 s in Release, minutes under ASan): excluded from the
+# asan test preset; the same kernels run under ASan in tests/adaptive.
 superblock_add_test(test_numerical_health
   SOURCES test_estimator_health.cpp test_condition_bound.cpp
   LIBS superblock_adaptive_kernels
