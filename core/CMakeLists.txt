@@ -9,6 +9,10 @@ target_include_directories(superblock_core PUBLIC
 target_link_libraries(superblock_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Qt6::Core
   PRIVATE Boost::headers muparser::muparser)
+# MAT-file output (--format mat) through Debian's libmatio.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(matio REQUIRED IMPORTED_TARGET matio)
+target_link_libraries(superblock_core PRIVATE PkgConfig::matio)
 target_compile_definitions(superblock_core PRIVATE
   SUPERBLOCK_PLUGIN_RELDIR="${SUPERBLOCK_PLUGIN_RELDIR}")
 install(TARGETS superblock_core EXPORT SuperblockTargets

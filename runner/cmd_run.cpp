@@ -15,6 +15,7 @@ int runCommand(const QStringList& args) {
   addDiagramOptions(parser);
   addPluginOptions(parser);
   parser.addOption({"out", "Output folder (default: out/<diagram name>).", "DIR"});
+  parser.addOption({"format", "Signal file: csv (signals.csv, default) or mat (signals.mat, MATLAB/Octave).", "csv|mat"});
   parser.addOption({"quiet", "Print nothing but errors."});
   int code = kExitOk;
   if (!parse(parser, args, code)) return code;
@@ -27,6 +28,8 @@ int runCommand(const QStringList& args) {
         parser.isSet("out") ? std::filesystem::path(parser.value("out").toStdString())
                             : std::filesystem::path("out") / file.stem();
     const LoadOptions options = diagramOptions(parser);
+    const SignalFormat format =
+        parser.isSet("format") ? parseSignalFormat(parser.value("format").toStdString()) : SignalFormat::Csv;
 
     Registry registry;
     loadAllPlugins(registry, parser);
@@ -36,7 +39,7 @@ int runCommand(const QStringList& args) {
 
     std::vector<std::string> command_line;
     for (const QString& a : args) command_line.push_back(a.toStdString());
-    writeRun(out, diagram, *model, result, registry, command_line);
+    writeRun(out, diagram, *model, result, registry, command_line, format);
 
     if (!parser.isSet("quiet")) {
       std::cout << (diagram.name.empty() ? file.stem().string() : diagram.name) << ": "
@@ -48,7 +51,7 @@ int runCommand(const QStringList& args) {
     }
     if (!result.complete) {
       std::cerr << "superblock: error: " << (result.error ? result.error->what() : "run stopped early")
-                << "\n  (the samples computed so far are in " << (out / "signals.csv").string()
+                << "\n  (the samples computed so far are in " << (out / signalFileName(format)).string()
                 << ", marked incomplete in run.json)\n";
       return result.error ? result.error->exitCode() : kExitRunFailed;
     }

@@ -14,6 +14,8 @@ int checkCommand(const QStringList& args);
 int blocksCommand(const QStringList& args);
 int linearizeCommand(const QStringList& args);
 int analyzeCommand(const QStringList& args);
+int sweepCommand(const QStringList& args);
+int reportCommand(const QStringList& args);
 
 // Options shared by linearize and analyze: --at, --block, --inputs, --outputs, --delta, --json.
 void addLinearizeOptions(QCommandLineParser& parser);

@@ -19,6 +19,8 @@ const char* kUsage =
     "  blocks             list the loaded block types (--json for full metadata)\n"
     "  linearize DIAGRAM  linear model of a diagram or block; sampled-data roots; --sweep\n"
     "  analyze DIAGRAM    (--block PATH) ranks, zeros, ZOH model, H(T), difference equation\n"
+    "  sweep SWEEP        run a grid / Monte Carlo sweep on threads (or mpirun ranks): results.csv\n"
+    "  report DIR         PNG figures of a run or sweep folder in DIR/report/ (matplotlib)\n"
     "\n"
     "Run 'superblock <command> --help' for the options of a command.\n"
     "Exit codes: 0 done, 1 the run failed, 2 invalid input.\n";
@@ -51,6 +53,8 @@ int main(int argc, char** argv) {
       {"blocks", superblock::cli::blocksCommand},
       {"linearize", superblock::cli::linearizeCommand},
       {"analyze", superblock::cli::analyzeCommand},
+      {"sweep", superblock::cli::sweepCommand},
+      {"report", superblock::cli::reportCommand},
   };
   const auto it = commands.find(command);
   if (it == commands.end()) {

@@ -2,28 +2,9 @@
 // one each for X, dX and Xd, every Block bound to its slices once, and the index lists the step
 // loop walks (so it never tests a block's kind by name).
 #include "compile_internal.hpp"
+#include "superblock/random.hpp"
 
 namespace superblock {
-
-namespace {
-
-std::uint64_t fnv1a64(const std::string& s) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (unsigned char c : s) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  return h;
-}
-
-std::uint64_t splitmix64(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ull;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
-  return x ^ (x >> 31);
-}
-
-}  // namespace
 
 void Compiler::allocate() {
   Model& m = *model_;

@@ -1,7 +1,6 @@
 // Run output: DIR/signals.csv (header, then one row per logged step, numbers as the shortest
 // round-trip text, so equal runs give byte-identical files) and DIR/run.json (what ran, how, and
 // how it ended).
-#include <charconv>
 #include <fstream>
 #include <system_error>
 
@@ -11,6 +10,9 @@
 #include "superblock/engine.hpp"
 #include "superblock/model.hpp"
 #include "superblock/registry.hpp"
+#include "superblock/signal_files.hpp"
+
+#include "csv_text.hpp"
 
 namespace superblock {
 
@@ -23,25 +25,8 @@ std::string jsonHash(const nlohmann::json& doc) {
 
 namespace {
 
-void appendNumber(std::string& out, double v) {
-  char buf[32];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  out.append(buf, res.ptr);
-}
-
-// RFC 4180 quoting when needed.
-void appendField(std::string& out, const std::string& f) {
-  if (f.find_first_of(",\"\r\n") == std::string::npos) {
-    out += f;
-    return;
-  }
-  out += '"';
-  for (char c : f) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  out += '"';
-}
+using detail::appendField;
+using detail::appendNumber;
 
 nlohmann::json variableJson(const Variable& v) {
   if (v.is_string) return v.text;
@@ -72,7 +57,7 @@ void writeFile(const std::filesystem::path& file, const std::string& text) {
 
 void writeRun(const std::filesystem::path& dir, const DiagramNode& diagram, const Model& model,
               const RunResult& result, const Registry& registry,
-              const std::vector<std::string>& command_line) {
+              const std::vector<std::string>& command_line, SignalFormat format) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec || !std::filesystem::is_directory(dir))
@@ -80,24 +65,28 @@ void writeRun(const std::filesystem::path& dir, const DiagramNode& diagram, cons
                 "cannot create the output folder " + dir.string() +
                     (ec ? ": " + ec.message() : std::string()));
 
-  // signals.csv
-  std::string csv;
-  const std::size_t ncol = result.columns.size();
-  csv.reserve(64 + result.samples.size() * 12);
-  for (std::size_t c = 0; c < ncol; ++c) {
-    if (c) csv += ',';
-    appendField(csv, result.columns[c]);
-  }
-  csv += '\n';
-  for (std::size_t row = 0; row < result.rows(); ++row) {
-    const double* v = result.samples.data() + row * ncol;
+  if (format == SignalFormat::Mat) {
+    writeSignalsMat(dir / signalFileName(format), result);
+  } else {
+    // signals.csv
+    std::string csv;
+    const std::size_t ncol = result.columns.size();
+    csv.reserve(64 + result.samples.size() * 12);
     for (std::size_t c = 0; c < ncol; ++c) {
       if (c) csv += ',';
-      appendNumber(csv, v[c]);
+      appendField(csv, result.columns[c]);
     }
     csv += '\n';
+    for (std::size_t row = 0; row < result.rows(); ++row) {
+      const double* v = result.samples.data() + row * ncol;
+      for (std::size_t c = 0; c < ncol; ++c) {
+        if (c) csv += ',';
+        appendNumber(csv, v[c]);
+      }
+      csv += '\n';
+    }
+    writeFile(dir / "signals.csv", csv);
   }
-  writeFile(dir / "signals.csv", csv);
 
   // run.json
   const SimulationSpec& sim = model.simulation();
@@ -135,6 +124,8 @@ void writeRun(const std::filesystem::path& dir, const DiagramNode& diagram, cons
   j["t_end"] = result.t_end;
   j["rows"] = result.rows();
   j["columns"] = result.columns;
+  j["groups"] = result.groups;  // per column, its log entry's "group" (for reports)
+  j["signals_file"] = signalFileName(format);
   j["wall_time_s"] = result.wall_time_s;
   nlohmann::json plugins = nlohmann::json::array();
   for (const PluginInfo& p : registry.plugins())

@@ -1,0 +1,198 @@
+// superblock sweep: run every case of a sweep file on a thread pool (and, under mpirun, on every
+// rank), writing DIR/results.csv in case order, DIR/manifest.json and optional case folders.
+#include <atomic>
+#include <condition_variable>
+#include <deque>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <thread>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "superblock/engine.hpp"
+#include "superblock/registry.hpp"
+#include "superblock/sweep.hpp"
+#include "sweep_mpi.hpp"
+#include "sweep_progress.hpp"
+
+namespace superblock::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// Runs work(case) for every case on `threads` threads; each thread takes the next case.
+void runPool(const std::vector<std::size_t>& cases, unsigned threads,
+             const std::function<void(std::size_t)>& work) {
+  std::atomic<std::size_t> next{0};
+  auto loop = [&] {
+    for (std::size_t i = next++; i < cases.size(); i = next++) work(cases[i]);
+  };
+  std::vector<std::jthread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(loop);
+  loop();
+}
+
+// Outcomes of the local threads, for the main thread to send (ranks > 0).
+class Outbox {
+ public:
+  void push(sweep::CaseOutcome o) {
+    {
+      std::lock_guard lock(mutex_);
+      queue_.push_back(std::move(o));
+    }
+    cv_.notify_one();
+  }
+  void close() {
+    {
+      std::lock_guard lock(mutex_);
+      closed_ = true;
+    }
+    cv_.notify_one();
+  }
+  // False once closed and drained.
+  bool pop(sweep::CaseOutcome& o) {
+    std::unique_lock lock(mutex_);
+    cv_.wait(lock, [&] { return closed_ || !queue_.empty(); });
+    if (queue_.empty()) return false;
+    o = std::move(queue_.front());
+    queue_.pop_front();
+    return true;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  std::deque<sweep::CaseOutcome> queue_;
+  bool closed_ = false;
+};
+
+void writeText(const fs::path& file, const std::string& text) {
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  out << text;
+  out.close();
+  if (!out) throw Error(ErrorCode::Io, {file.string(), "", "", -1.0}, "cannot write " + file.string());
+}
+
+unsigned threadOption(const QCommandLineParser& parser, bool mpi) {
+  if (!parser.isSet("threads")) return mpi ? 1u : std::max(1u, std::thread::hardware_concurrency());
+  bool ok = false;
+  const int n = parser.value("threads").toInt(&ok);
+  if (!ok || n < 1 || n > 4096)
+    throw Error(ErrorCode::Usage, {}, "--threads expects a number of threads >= 1, got '" +
+                                          parser.value("threads").toStdString() + "'");
+  return static_cast<unsigned>(n);
+}
+
+}  // namespace
+
+int sweepCommand(const QStringList& args) {
+  QCommandLineParser parser;
+  parser.setApplicationDescription(
+      "Run every case of SWEEP (format superblock-sweep/1, docs/sweeps.md), writing "
+      "DIR/results.csv (one row per case, in case order), DIR/manifest.json and, when the sweep "
+      "asks for signals, DIR/cases/<case>/. Under mpirun the cases are shared by the ranks.");
+  parser.addPositionalArgument("SWEEP", "Sweep file (format superblock-sweep/1).");
+  parser.addOption({"threads", "Worker threads per process (default: every core; 1 under mpirun).", "N"});
+  parser.addOption({"out", "Output folder (default: out/<sweep file name>).", "DIR"});
+  parser.addOption({"resume", "Keep the cases already in DIR/results.csv and run the rest."});
+  parser.addOption({"format", "Per-case signal files: csv (default) or mat.", "csv|mat"});
+  parser.addOption({"quiet", "No progress display."});
+  addPluginOptions(parser);
+  int code = kExitOk;
+  if (!parse(parser, args, code)) return code;
+
+  std::unique_ptr<mpi::Session> session;
+  const int result = guarded([&]() -> int {
+    if (parser.positionalArguments().size() != 1)
+      throw Error(ErrorCode::Usage, {}, "sweep expects exactly one SWEEP argument");
+    const fs::path file = parser.positionalArguments().at(0).toStdString();
+    const fs::path out = parser.isSet("out") ? fs::path(parser.value("out").toStdString())
+                                             : fs::path("out") / file.stem();
+    const SignalFormat format =
+        parser.isSet("format") ? parseSignalFormat(parser.value("format").toStdString()) : SignalFormat::Csv;
+    session = mpi::Session::start();
+    const bool root = session->rank() == 0;
+    const unsigned threads = threadOption(parser, session->active());
+
+    const sweep::SweepSpec spec = sweep::loadSweep(file);
+    Registry registry;
+    loadAllPlugins(registry, parser);
+    const sweep::Layout layout = sweep::Layout::probe(spec, registry);
+    const std::size_t total = sweep::caseCount(spec);
+    const fs::path results = out / "results.csv";
+
+    std::uint64_t first = 0;
+    sweep::ResumePoint resume;
+    if (root) {
+      std::error_code ec;
+      fs::create_directories(out, ec);
+      if (!fs::is_directory(out))
+        throw Error(ErrorCode::Io, {out.string(), "", "", -1.0}, "cannot create the output folder " + out.string());
+      if (parser.isSet("resume")) {
+        if (fs::exists(out / "manifest.json")) {
+          std::ifstream in(out / "manifest.json");
+          const nlohmann::json old = nlohmann::json::parse(in, nullptr, false);
+          if (!old.is_object() || old.value("/sweep/hash"_json_pointer, std::string()) != spec.hash ||
+              old.value("/diagram/hash"_json_pointer, std::string()) != layout.diagram_hash)
+            throw Error(ErrorCode::Usage, {(out / "manifest.json").string(), "/sweep/hash", "", -1.0},
+                        "the sweep file or its diagram changed since " + out.string() +
+                            " was written; expected the same sweep to --resume (or run it afresh without --resume)");
+        }
+        resume = sweep::resumeResults(results, layout);
+        first = resume.done;
+      }
+      std::vector<std::string> command_line;
+      for (const QString& a : args) command_line.push_back(a.toStdString());
+      writeText(out / "manifest.json",
+                sweep::manifest(spec, layout, registry, command_line, threads, session->size()).dump(2) + "\n");
+    }
+    session->broadcast(first);
+
+    std::vector<std::size_t> mine;
+    for (std::size_t k = first; k < total; ++k)
+      if (static_cast<int>((k - first) % static_cast<std::size_t>(session->size())) == session->rank())
+        mine.push_back(k);
+    auto run = [&](std::size_t k) { return sweep::runCase(spec, layout, registry, k, out, format); };
+
+    if (!root) {
+      Outbox box;
+      std::jthread workers([&] {
+        runPool(mine, threads, [&](std::size_t k) { box.push(run(k)); });
+        box.close();
+      });
+      sweep::CaseOutcome o;
+      while (box.pop(o)) session->send(o);
+      session->done();
+      return kExitOk;
+    }
+
+    sweep::ResultsWriter writer(results, layout.headerLine(), first, resume.header);
+    SweepProgress progress(total, first, resume.failures, parser.isSet("quiet"));
+    std::atomic<std::size_t> failures{resume.failures};
+    auto record = [&](sweep::CaseOutcome o) {
+      if (o.failed) ++failures;
+      const bool failed = o.failed;
+      writer.submit(std::move(o));
+      progress.caseDone(failed);
+    };
+    {
+      std::jthread workers([&] { runPool(mine, threads, [&](std::size_t k) { record(run(k)); }); });
+      session->receive(record);
+    }
+    writer.check();
+    progress.finish();
+    if (writer.written() != total)
+      throw Error(ErrorCode::Internal, {results.string(), "", "", -1.0},
+                  "only " + std::to_string(writer.written()) + " of " + std::to_string(total) + " cases were written");
+    if (!parser.isSet("quiet"))
+      std::cout << (spec.name.empty() ? file.stem().string() : spec.name) << ": " << total << " cases ("
+                << total - first << " run now), " << failures.load() << " failed -> " << results.string() << "\n";
+    return kExitOk;
+  });
+  if (session && session->active() && result != kExitOk) session->abort(result);
+  return result;
+}
+
+}  // namespace superblock::cli

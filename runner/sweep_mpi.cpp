@@ -1,0 +1,79 @@
+// Ranks > 0 send each finished case (index, failed flag, row text) to rank 0, which writes
+// results.csv in case order; only the main thread of a rank calls MPI (MPI_THREAD_FUNNELED).
+#include <mpi.h>
+
+#include <cstring>
+#include <iostream>
+#include <vector>
+
+#include "sweep_mpi.hpp"
+
+namespace superblock::cli::mpi {
+
+namespace {
+constexpr int kTagOutcome = 1;
+constexpr int kTagDone = 2;
+}  // namespace
+
+std::unique_ptr<Session> Session::start() {
+  auto s = std::make_unique<Session>();
+  if (!launched()) return s;
+  int provided = 0;
+  MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
+  s->active_ = true;
+  MPI_Comm_rank(MPI_COMM_WORLD, &s->rank_);
+  MPI_Comm_size(MPI_COMM_WORLD, &s->size_);
+  return s;
+}
+
+Session::~Session() {
+  if (active_) MPI_Finalize();
+}
+
+void Session::broadcast(std::uint64_t& value) const {
+  if (active_) MPI_Bcast(&value, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD);
+}
+
+void Session::send(const sweep::CaseOutcome& outcome) const {
+  std::vector<char> buf(9 + outcome.row.size());
+  const std::uint64_t index = outcome.index;
+  std::memcpy(buf.data(), &index, 8);
+  buf[8] = outcome.failed ? 1 : 0;
+  std::memcpy(buf.data() + 9, outcome.row.data(), outcome.row.size());
+  MPI_Send(buf.data(), static_cast<int>(buf.size()), MPI_BYTE, 0, kTagOutcome, MPI_COMM_WORLD);
+}
+
+void Session::done() const { MPI_Send(nullptr, 0, MPI_BYTE, 0, kTagDone, MPI_COMM_WORLD); }
+
+void Session::receive(const std::function<void(sweep::CaseOutcome)>& sink) const {
+  int remaining = size_ - 1;
+  std::vector<char> buf;
+  while (remaining > 0) {
+    MPI_Status status;
+    MPI_Probe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
+    int count = 0;
+    MPI_Get_count(&status, MPI_BYTE, &count);
+    buf.resize(static_cast<std::size_t>(count) + 1);
+    MPI_Recv(buf.data(), count, MPI_BYTE, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD,
+             MPI_STATUS_IGNORE);
+    if (status.MPI_TAG == kTagDone) {
+      --remaining;
+      continue;
+    }
+    sweep::CaseOutcome o;
+    std::uint64_t index = 0;
+    std::memcpy(&index, buf.data(), 8);
+    o.index = static_cast<std::size_t>(index);
+    o.failed = buf[8] != 0;
+    o.row.assign(buf.data() + 9, static_cast<std::size_t>(count) - 9);
+    sink(std::move(o));
+  }
+}
+
+void Session::abort(int code) const {
+  std::cerr.flush();
+  MPI_Abort(MPI_COMM_WORLD, code);
+  std::exit(code);
+}
+
+}  // namespace superblock::cli::mpi

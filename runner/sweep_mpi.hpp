@@ -1,0 +1,42 @@
+// The MPI transport of superblock sweep. Built when CMake finds MPI (sweep_mpi.cpp), else a stub
+// (sweep_mpi_stub.cpp). MPI is initialised only when the environment says mpirun started the
+// process (OMPI_COMM_WORLD_SIZE, PMI_SIZE or PMIX_RANK), so the same binary runs on threads alone.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+
+#include "superblock/sweep.hpp"
+
+namespace superblock::cli::mpi {
+
+// Whether mpirun (or another PMI launcher) started this process.
+bool launched();
+
+class Session {
+ public:
+  // MPI_Init_thread(FUNNELED) when launched(), else a single-rank session without MPI. Throws
+  // Error(Usage) when launched on several ranks by a build without MPI.
+  static std::unique_ptr<Session> start();
+  ~Session();
+  int rank() const { return rank_; }
+  int size() const { return size_; }
+  bool active() const { return active_; }
+
+  // Rank 0's value to every rank.
+  void broadcast(std::uint64_t& value) const;
+  // Ranks > 0: one case outcome, then done() once, to rank 0.
+  void send(const sweep::CaseOutcome& outcome) const;
+  void done() const;
+  // Rank 0: every outcome of the other ranks to `sink`, until each of them said done().
+  void receive(const std::function<void(sweep::CaseOutcome)>& sink) const;
+  // Ends every rank (after a fatal error on one of them).
+  [[noreturn]] void abort(int code) const;
+
+ private:
+  int rank_ = 0, size_ = 1;
+  bool active_ = false;
+};
+
+}  // namespace superblock::cli::mpi

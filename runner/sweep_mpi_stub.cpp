@@ -1,0 +1,28 @@
+// Built without MPI: a single rank, and a clear error when started by mpirun on several ranks.
+#include <cstdlib>
+
+#include "sweep_mpi.hpp"
+
+namespace superblock::cli::mpi {
+
+std::unique_ptr<Session> Session::start() {
+  if (launched()) {
+    const char* size = std::getenv("OMPI_COMM_WORLD_SIZE");
+    if (!size) size = std::getenv("PMI_SIZE");
+    if (size && std::atoi(size) > 1)
+      throw Error(ErrorCode::Usage, {},
+                  "this superblock was built without MPI, so it cannot share a sweep across the " +
+                      std::string(size) + " ranks of mpirun; install libopenmpi-dev and rebuild, "
+                      "or run superblock sweep without mpirun (it uses threads)");
+  }
+  return std::make_unique<Session>();
+}
+
+Session::~Session() = default;
+void Session::broadcast(std::uint64_t&) const {}
+void Session::send(const sweep::CaseOutcome&) const {}
+void Session::done() const {}
+void Session::receive(const std::function<void(sweep::CaseOutcome)>&) const {}
+void Session::abort(int code) const { std::exit(code); }
+
+}  // namespace superblock::cli::mpi

@@ -1,0 +1,34 @@
+# Batch runs (issue 5): sweep files, cases and seeds, results.csv invariance under threads and MPI
+# ranks, resume, failed cases, MAT output, reports, the thesis studies in small, the invalid corpus.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(sweep_test_matio REQUIRED IMPORTED_TARGET matio)
+find_program(SUPERBLOCK_MPIRUN NAMES mpirun mpiexec)
+find_program(SUPERBLOCK_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+
+set(_cli_helpers "${PROJECT_SOURCE_DIR}/tests/cli/cli_helpers.cpp")
+set(_defs
+  SUPERBLOCK_MPIRUN="$<$<BOOL:${SUPERBLOCK_MPIRUN}>:${SUPERBLOCK_MPIRUN}>"
+  SWEEP_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+superblock_add_test(test_sweep_cases SOURCES test_sweep_cases.cpp PLUGINS superblock_std)
+
+superblock_add_test(test_sweep_cli
+  SOURCES test_sweep_cli.cpp sweep_helpers.cpp ${_cli_helpers}
+  PLUGINS superblock superblock_std PROPERTIES TIMEOUT 600)
+superblock_add_test(test_sweep_mat
+  SOURCES test_sweep_mat.cpp sweep_helpers.cpp ${_cli_helpers}
+  LIBS PkgConfig::sweep_test_matio PLUGINS superblock superblock_std)
+superblock_add_test(test_sweep_report
+  SOURCES test_sweep_report.cpp sweep_helpers.cpp ${_cli_helpers}
+  PLUGINS superblock superblock_std PROPERTIES TIMEOUT 300)
+superblock_add_test(test_sweep_studies
+  SOURCES test_sweep_studies.cpp sweep_helpers.cpp ${_cli_helpers}
+  PLUGINS superblock superblock_std superblock_aero superblock_adaptive PROPERTIES TIMEOUT 600)
+superblock_add_test(test_sweep_invalid
+  SOURCES test_sweep_invalid.cpp sweep_helpers.cpp ${_cli_helpers}
+  PLUGINS superblock superblock_std)
+foreach(t test_sweep_cli test_sweep_mat test_sweep_report test_sweep_studies test_sweep_invalid)
+  target_include_directories(${t} PRIVATE "${PROJECT_SOURCE_DIR}/tests/cli")
+  target_compile_definitions(${t} PRIVATE ${_defs})
+endforeach()
+target_compile_definitions(test_sweep_cases PRIVATE ${_defs})
