@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <csignal>
+#include <iostream>
 #include <cstdlib>
 #include <thread>
 
@@ -22,21 +23,24 @@ namespace {
 
 const std::string kGridMc = sweepData("grid_mc.json");
 
-// The reference run of grid_mc.json on one thread, in a folder of the running test (ctest runs
-// tests in parallel).
-fs::path refDir() {
-  return fs::path(SUPERBLOCK_BINARY_DIR) / "test-scratch" /
-         (std::string("sweep_reference_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-}
-const std::string& reference() {
-  static const std::string text = [] {
-    const fs::path dir = scratchDir(refDir().filename().string());
+// The reference run of grid_mc.json on one thread, once per process, in a folder named after the
+// first test that asks (ctest runs the tests in parallel processes).
+struct Reference {
+  fs::path dir;
+  std::string text;
+};
+const Reference& referenceRun() {
+  static const Reference ref = [] {
+    const fs::path dir = scratchDir(std::string("sweep_reference_") +
+                                    ::testing::UnitTest::GetInstance()->current_test_info()->name());
     const Outcome o = sweep(kGridMc, dir, "--threads 1");
     if (o.exit_code != 0) throw std::runtime_error("reference sweep failed: " + o.output);
-    return readText(dir / "results.csv");
+    return Reference{dir, readText(dir / "results.csv")};
   }();
-  return text;
+  return ref;
 }
+const std::string& reference() { return referenceRun().text; }
+fs::path refDir() { return referenceRun().dir; }
 
 std::size_t lines(const std::string& text) { return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')); }
 
@@ -64,12 +68,12 @@ TEST(SweepCli, FailingCasesAreRecordedWithTheirErrorAndTheSweepGoesOn) {
     if (k < 6) {  // a = -1, -2.5: stable, complete
       EXPECT_EQ(status, "complete") << k;
       EXPECT_EQ(error, "") << k;
-      EXPECT_EQ(t.at(k, "noise/samples"), "101") << k;  // hits at t = 0, 0.01, ..., 1
+      EXPECT_EQ(t.at(k, "noise/samples"), "100") << k;  // draws at the updates of t = 0, ..., 0.99
     } else if (k < 9) {  // a = 1e6: x overflows to Inf within a few steps
       EXPECT_EQ(status, "incomplete") << k;
       EXPECT_TRUE(error.find("Inf") != std::string::npos || error.find("NaN") != std::string::npos) << error;
       EXPECT_NE(error.find("at t="), std::string::npos) << error;
-      EXPECT_LT(std::stod(t.at(k, "noise/samples")), 101.0) << k;  // what ran before is kept
+      EXPECT_LT(std::stod(t.at(k, "noise/samples")), 100.0) << k;  // what ran before is kept
     } else {  // a = "no_such_name": the diagram does not load
       EXPECT_EQ(status, "error") << k;
       EXPECT_NE(error.find("no_such_name"), std::string::npos) << error;
@@ -97,7 +101,7 @@ TEST(SweepCli, SeedsAndDrawsAreTheDocumentedFunctionsOfTheBaseSeedAndCaseIndex) 
   // A case is the plain run of the diagram with its variables and seed: same noise statistics.
   for (std::size_t k : {0u, 4u}) {
     const fs::path run = scratchDir("sweep_rerun_" + std::to_string(k));
-    const Outcome o = superblock("run " + sweepData("noisy_lag.json") + " --quiet --out " + run.string() +
+    const Outcome o = sbtest::superblock("run " + sweepData("noisy_lag.json") + " --quiet --out " + run.string() +
                                  " --set a=" + t.at(k, "a") + " --set sd=" + t.at(k, "sd") +
                                  " --seed " + t.at(k, "seed"));
     ASSERT_EQ(o.exit_code, 0) << o.output;
@@ -146,7 +150,7 @@ TEST(SweepCli, ResumeAfterATruncatedFileGivesTheIdenticalFile) {
   // Resuming a finished sweep runs nothing and changes nothing.
   const fs::path dir = scratchDir("sweep_resume_done");
   ASSERT_EQ(sweep(kGridMc, dir).exit_code, 0);
-  const Outcome again = superblock("sweep " + kGridMc + " --out " + dir.string() + " --resume");
+  const Outcome again = sbtest::superblock("sweep " + kGridMc + " --out " + dir.string() + " --resume");
   ASSERT_EQ(again.exit_code, 0) << again.output;
   EXPECT_NE(again.output.find("(0 run now)"), std::string::npos) << again.output;
   EXPECT_EQ(readText(dir / "results.csv"), full);
@@ -157,7 +161,7 @@ TEST(SweepCli, ResumeAfterTheProcessIsKilledGivesTheIdenticalFile) {
   const fs::path dir = scratchDir("sweep_kill");
   const fs::path file = dir / "long.json";
   writeText(file, R"({"format": "superblock-sweep/1", "diagram": ")" + sweepData("noisy_lag.json") +
-                      R"(", "t_final": 20, "grid": {"a": [-1, -2]},
+                      R"(", "t_final": 50, "grid": {"a": [-1, -2]},
       "monte_carlo": {"runs": 60, "base_seed": 9, "variables": {"sd": {"uniform": [0, 1]}}},
       "collect": {"metrics": ["noise/sample_stddev"], "final": ["x"]}})");
   const fs::path out = dir / "out";
@@ -181,6 +185,7 @@ TEST(SweepCli, ResumeAfterTheProcessIsKilledGivesTheIdenticalFile) {
   int status = 0;
   ::waitpid(pid, &status, 0);
   const std::size_t rows_before = lines(readText(out / "results.csv"));
+  std::cout << "killed with " << rows_before << " of 121 lines written\n";
   const Outcome o = sweep(file.string(), out, "--threads 2 --resume");
   ASSERT_EQ(o.exit_code, 0) << o.output;
   const fs::path clean = dir / "clean";
@@ -200,7 +205,7 @@ TEST(SweepCli, ResumeRefusesAFolderOfAnotherSweep) {
 
 TEST(SweepCli, ProgressIsAPlainLineWhenStderrIsNotATerminal) {
   const fs::path dir = scratchDir("sweep_progress");
-  const Outcome o = superblock("sweep " + sweepData("grid_only.json") + " --out " + dir.string() + " --threads 1");
+  const Outcome o = sbtest::superblock("sweep " + sweepData("grid_only.json") + " --out " + dir.string() + " --threads 1");
   ASSERT_EQ(o.exit_code, 0) << o.output;
   EXPECT_NE(o.output.find("sweep: 3/3 cases done, 0 failed"), std::string::npos) << o.output;
   EXPECT_EQ(o.output.find('\r'), std::string::npos) << "no bar redraws on a pipe";

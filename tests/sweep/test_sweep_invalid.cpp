@@ -38,7 +38,7 @@ TEST(InvalidSweeps, EveryCaseIsRefusedWithFilePointerAndExpectation) {
     std::string args;
     for (const auto& a : expect["args"])
       args += " " + quote(substitute(substitute(a.get<std::string>(), "{file}", file.string()), "{dir}", corpus.string()));
-    const Outcome o = superblock(args.substr(1));
+    const Outcome o = sbtest::superblock(args.substr(1));
     EXPECT_EQ(o.exit_code, expect["exit"].get<int>()) << o.output;
     for (const auto& c : expect["contains"])
       EXPECT_NE(o.output.find(c.get<std::string>()), std::string::npos) << "missing: " << c << "\n" << o.output;

@@ -41,8 +41,8 @@ std::vector<std::string> cellTexts(const matvar_t* cell) {
 TEST(MatOutput, SignalsMatHoldsTheCsvColumnsExactly) {
   const fs::path csv_dir = scratchDir("mat_csv"), mat_dir = scratchDir("mat_mat");
   const std::string diagram = sweepData("noisy_lag.json");
-  ASSERT_EQ(superblock("run " + diagram + " --quiet --out " + csv_dir.string()).exit_code, 0);
-  const Outcome o = superblock("run " + diagram + " --quiet --format mat --out " + mat_dir.string());
+  ASSERT_EQ(sbtest::superblock("run " + diagram + " --quiet --out " + csv_dir.string()).exit_code, 0);
+  const Outcome o = sbtest::superblock("run " + diagram + " --quiet --format mat --out " + mat_dir.string());
   ASSERT_EQ(o.exit_code, 0) << o.output;
   EXPECT_FALSE(fs::exists(mat_dir / "signals.csv"));
   EXPECT_EQ(readJson(mat_dir / "run.json")["signals_file"], "signals.mat");
@@ -91,7 +91,7 @@ TEST(MatOutput, SweepCaseSignalsAreMatFilesWithFormatMat) {
 }
 
 TEST(MatOutput, AnUnknownFormatIsAUsageError) {
-  const Outcome o = superblock("run " + sweepData("noisy_lag.json") + " --format xls --out " +
+  const Outcome o = sbtest::superblock("run " + sweepData("noisy_lag.json") + " --format xls --out " +
                                scratchDir("mat_bad").string());
   EXPECT_EQ(o.exit_code, 2);
   EXPECT_NE(o.output.find("--format expects csv or mat, got 'xls'"), std::string::npos) << o.output;

@@ -24,8 +24,8 @@ std::set<std::string> pngs(const fs::path& dir) {
 
 TEST(Report, ARunGivesOneFigurePerLogGroup) {
   const fs::path dir = scratchDir("report_run");
-  ASSERT_EQ(superblock("run " + sweepData("noisy_lag.json") + " --quiet --out " + dir.string()).exit_code, 0);
-  const Outcome o = superblock("report " + dir.string());
+  ASSERT_EQ(sbtest::superblock("run " + sweepData("noisy_lag.json") + " --quiet --out " + dir.string()).exit_code, 0);
+  const Outcome o = sbtest::superblock("report " + dir.string());
   ASSERT_EQ(o.exit_code, 0) << o.output;
   // noisy_lag.json logs x and ax in group "state", w in group "noise".
   EXPECT_EQ(pngs(dir / "report"), (std::set<std::string>{"state.png", "noise.png"}));
@@ -34,14 +34,14 @@ TEST(Report, ARunGivesOneFigurePerLogGroup) {
 TEST(Report, ASweepGivesOneFigurePerSweptVariable) {
   const fs::path dir = scratchDir("report_sweep");
   ASSERT_EQ(sweep(sweepData("grid_mc.json"), dir, "--threads 2").exit_code, 0);
-  const Outcome o = superblock("report " + dir.string());
+  const Outcome o = sbtest::superblock("report " + dir.string());
   ASSERT_EQ(o.exit_code, 0) << o.output;
   EXPECT_EQ(pngs(dir / "report"), (std::set<std::string>{"a.png", "sd.png"}));
 }
 
 TEST(Report, AFolderWithoutRunOrSweepOutputIsAnError) {
   const fs::path dir = scratchDir("report_empty");
-  const Outcome o = superblock("report " + dir.string());
+  const Outcome o = sbtest::superblock("report " + dir.string());
   EXPECT_EQ(o.exit_code, 2);
   EXPECT_NE(o.output.find("expected a run folder"), std::string::npos) << o.output;
 }

@@ -24,7 +24,7 @@ fs::path smaller(const std::string& study, const fs::path& dir, const nlohmann::
 }
 
 nlohmann::json metricsOfRun(const std::string& diagram, const std::string& sets, const fs::path& out) {
-  const Outcome o = superblock("run " + diagram + " --quiet --out " + out.string() + " " + sets);
+  const Outcome o = sbtest::superblock("run " + diagram + " --quiet --out " + out.string() + " " + sets);
   EXPECT_EQ(o.exit_code, 0) << o.output;
   return readJson(out / "run.json")["metrics"];
 }
