@@ -13,7 +13,6 @@ else()
   target_sources(superblock PRIVATE sweep_mpi_stub.cpp)
   message(STATUS "superblock sweep: MPI not found; sweeps run on threads only")
 endif()
-set(SUPERBLOCK_HAVE_MPI ${MPI_CXX_FOUND} CACHE INTERNAL "superblock sweep built with MPI")
 
 # superblock report runs scripts/report.py: installed next to the binary's share folder.
 target_compile_definitions(superblock PRIVATE

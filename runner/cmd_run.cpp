@@ -5,6 +5,7 @@
 #include "commands.hpp"
 #include "superblock/engine.hpp"
 #include "superblock/model.hpp"
+#include "superblock/signal_files.hpp"
 
 namespace superblock::cli {
 

@@ -57,6 +57,12 @@ void writeFile(const std::filesystem::path& file, const std::string& text) {
 
 void writeRun(const std::filesystem::path& dir, const DiagramNode& diagram, const Model& model,
               const RunResult& result, const Registry& registry,
+              const std::vector<std::string>& command_line) {
+  writeRun(dir, diagram, model, result, registry, command_line, SignalFormat::Csv);
+}
+
+void writeRun(const std::filesystem::path& dir, const DiagramNode& diagram, const Model& model,
+              const RunResult& result, const Registry& registry,
               const std::vector<std::string>& command_line, SignalFormat format) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);

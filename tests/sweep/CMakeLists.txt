@@ -3,7 +3,6 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(sweep_test_matio REQUIRED IMPORTED_TARGET matio)
 find_program(SUPERBLOCK_MPIRUN NAMES mpirun mpiexec)
-find_program(SUPERBLOCK_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 
 set(_cli_helpers "${PROJECT_SOURCE_DIR}/tests/cli/cli_helpers.cpp")
 set(_defs

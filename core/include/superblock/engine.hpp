@@ -16,7 +16,6 @@
 
 #include "superblock/diagram.hpp"
 #include "superblock/error.hpp"
-#include "superblock/signal_files.hpp"
 
 namespace superblock {
 
@@ -44,11 +43,10 @@ struct RunResult {
 // the run with complete == false and error set, keeping every sample computed so far.
 RunResult simulate(Model& model);
 
-// Write DIR/signals.csv (or DIR/signals.mat) and DIR/run.json (creating DIR). Throws Error(Io).
+// Write DIR/signals.csv and DIR/run.json (creating DIR). Throws Error(Io).
 void writeRun(const std::filesystem::path& dir, const DiagramNode& diagram, const Model& model,
               const RunResult& result, const Registry& registry,
-              const std::vector<std::string>& command_line = {},
-              SignalFormat format = SignalFormat::Csv);
+              const std::vector<std::string>& command_line = {});
 
 // Canonical SHA-256 of a JSON document (as dumped with sorted keys), hex.
 std::string jsonHash(const nlohmann::json& doc);

@@ -4,10 +4,14 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace superblock {
 
+struct DiagramNode;
 struct RunResult;
+class Model;
+class Registry;
 
 enum class SignalFormat { Csv, Mat };
 
@@ -15,6 +19,12 @@ enum class SignalFormat { Csv, Mat };
 SignalFormat parseSignalFormat(const std::string& text, const std::string& option = "--format");
 // "signals.csv" or "signals.mat".
 const char* signalFileName(SignalFormat format);
+
+// writeRun() of engine.hpp with the signal file in the given format: DIR/signals.csv or
+// DIR/signals.mat, and DIR/run.json. Throws Error(Io).
+void writeRun(const std::filesystem::path& dir, const DiagramNode& diagram, const Model& model,
+              const RunResult& result, const Registry& registry,
+              const std::vector<std::string>& command_line, SignalFormat format);
 
 // MAT-file (level 5, readable by MATLAB's and Octave's `load`) holding
 //   time       N x 1
