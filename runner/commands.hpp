@@ -14,6 +14,9 @@ int checkCommand(const QStringList& args);
 int blocksCommand(const QStringList& args);
 int linearizeCommand(const QStringList& args);
 int analyzeCommand(const QStringList& args);
+int schemaCommand(const QStringList& args);
+int drawCommand(const QStringList& args);
+int fmtCommand(const QStringList& args);
 
 // Options shared by linearize and analyze: --at, --block, --inputs, --outputs, --delta, --json.
 void addLinearizeOptions(QCommandLineParser& parser);

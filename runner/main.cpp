@@ -2,11 +2,13 @@
 #include <iostream>
 #include <map>
 #include <string>
+#include <vector>
 
 #include <QCoreApplication>
 
 #include "commands.hpp"
 #include "superblock/engine.hpp"
+#include "superblock/error.hpp"
 
 namespace {
 
@@ -16,9 +18,12 @@ const char* kUsage =
     "commands:\n"
     "  run DIAGRAM        simulate a diagram, writing DIR/signals.csv and DIR/run.json\n"
     "  check DIAGRAM      load, check and compile a diagram without running it\n"
-    "  blocks             list the loaded block types (--json for full metadata)\n"
+    "  blocks             list the loaded block types (--json, --markdown for docs/blocks.md)\n"
     "  linearize DIAGRAM  linear model of a diagram or block; sampled-data roots; --sweep\n"
     "  analyze DIAGRAM    (--block PATH) ranks, zeros, ZOH model, H(T), difference equation\n"
+    "  schema             JSON Schema of the diagram format for the loaded block types\n"
+    "  draw DIAGRAM       the diagram as Graphviz DOT, or SVG with --out FILE.svg\n"
+    "  fmt DIAGRAM...     canonical key order and layout (--check, --in-place)\n"
     "\n"
     "Run 'superblock <command> --help' for the options of a command.\n"
     "Exit codes: 0 done, 1 the run failed, 2 invalid input.\n";
@@ -51,10 +56,16 @@ int main(int argc, char** argv) {
       {"blocks", superblock::cli::blocksCommand},
       {"linearize", superblock::cli::linearizeCommand},
       {"analyze", superblock::cli::analyzeCommand},
+      {"schema", superblock::cli::schemaCommand},
+      {"draw", superblock::cli::drawCommand},
+      {"fmt", superblock::cli::fmtCommand},
   };
   const auto it = commands.find(command);
   if (it == commands.end()) {
-    std::cerr << "superblock: error: unknown command '" << command.toStdString() << "'\n\n" << kUsage;
+    std::vector<std::string> names;
+    for (const auto& [name, f] : commands) names.push_back(name.toStdString());
+    std::cerr << "superblock: error: unknown command '" << command.toStdString() << "'"
+              << superblock::didYouMean(command.toStdString(), names) << "\n\n" << kUsage;
     return 2;
   }
   QStringList args = all.mid(1);

@@ -15,6 +15,7 @@
 #include "superblock/diagram.hpp"
 #include "superblock/model.hpp"
 #include "superblock/registry.hpp"
+#include "superblock/structure.hpp"
 
 namespace superblock {
 
@@ -83,6 +84,8 @@ class Compiler {
  public:
   Compiler(const DiagramNode& root, const Registry& registry);
   std::unique_ptr<Model> run();
+  // compile_facts.cpp: the passes before ordering, and the loops, without throwing on a loop.
+  DiagramFacts facts();
 
  private:
   // compile.cpp
@@ -102,6 +105,9 @@ class Compiler {
   void resolveSampleTimes();
   // compile_order.cpp
   void sortBlocks();
+  // Each algebraic loop as exec_ indices in flatten order (strong components of the feedthrough
+  // graph of more than one block, or with a self edge), loops in order of their first member.
+  std::vector<std::vector<int>> algebraicLoops() const;
   // compile_plan.cpp
   void allocate();
   // compile_logs.cpp

@@ -1,0 +1,14 @@
+# Authoring tools (issue 8): schema, fmt, draw, blocks --markdown, near-miss suggestions.
+superblock_add_test(test_authoring
+  SOURCES test_schema.cpp test_fmt.cpp test_draw.cpp test_blocks_markdown.cpp test_near_miss.cpp
+          authoring_fixture.cpp ${PROJECT_SOURCE_DIR}/tests/cli/cli_helpers.cpp
+  PLUGINS superblock superblock_std superblock_aero superblock_adaptive)
+target_include_directories(test_authoring PRIVATE "${PROJECT_SOURCE_DIR}/tests/cli")
+
+# The shipped diagrams validate against the shipped schema and the invalid corpus does not, with
+# a maintained validator (Debian's python3-jsonschema, Draft202012Validator).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME authoring.schema_validates_corpus
+    COMMAND ${Python3_EXECUTABLE} "${CMAKE_CURRENT_SOURCE_DIR}/validate_schema.py" "${PROJECT_SOURCE_DIR}")
+endif()
