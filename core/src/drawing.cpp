@@ -82,6 +82,16 @@ std::string valueText(const ParamValue& v) {
 
 std::string rateKey(const SampleTime& t) { return t.toString(); }
 
+// "ts = 0.05 s", "ts = [0.05, 0.01] s": the period (and offset) with six digits, for labels.
+std::string rateLabel(const SampleTime& t) {
+  char buf[64];
+  if (t.offset != 0.0)
+    std::snprintf(buf, sizeof buf, "ts = [%.6g, %.6g] s", t.period, t.offset);
+  else
+    std::snprintf(buf, sizeof buf, "ts = %.6g s", t.period);
+  return buf;
+}
+
 class Drawer {
  public:
   Drawer(const DiagramNode& root, const Registry& registry, const DrawOptions& options)
@@ -176,7 +186,7 @@ class Drawer {
       }
     }
     if (b.sample_time && b.sample_time->isDiscrete())
-      middle += "\\n" + recordText("T = " + b.sample_time->toString() + " s");
+      middle += "\\n" + recordText(rateLabel(*b.sample_time));
     std::string label = "{";
     const auto side = [](const std::vector<std::string>& names, char tag) {
       std::string s = "{";
@@ -212,7 +222,7 @@ class Drawer {
         Attrs ga = {{"label", b.id + ": SuperBlock (" + file + ")"}, {"style", "rounded"},
                     {"fontname", "Helvetica"}};
         if (b.sample_time && b.sample_time->isDiscrete()) {
-          ga["label"] += ", T = " + b.sample_time->toString() + " s";
+          ga["label"] += ", " + rateLabel(*b.sample_time);
           ga["color"] = colour_of_.count(rateKey(*b.sample_time)) ? colour_of_.at(rateKey(*b.sample_time))
                                                                    : "black";
           ga["penwidth"] = "3";
@@ -276,7 +286,7 @@ class Drawer {
     for (const auto& t : rate_order_) {
       const Vertex v = child.local_to_global(boost::add_vertex(child));
       boost::put(boost::get(boost::vertex_attribute, g), v,
-                 Attrs{{"shape", "box"}, {"label", "T = " + t.toString() + " s"},
+                 Attrs{{"shape", "box"}, {"label", rateLabel(t)},
                        {"fillcolor", colour_of_.at(rateKey(t))}});
     }
   }

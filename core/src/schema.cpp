@@ -140,7 +140,9 @@ Json paramsSchema(const BlockTypeInfo& info) {
     if (!p.default_value.is_null()) s["default"] = p.default_value;
     if (!p.choices.empty())  // a literal choice, or the name of a string variable
       s = {{"description", s["description"]},
+           {"default", p.default_value},
            {"anyOf", {{{"enum", p.choices}}, {{"type", "string"}, {"pattern", kIdentifier}}}}};
+    if (p.default_value.is_null()) s.erase("default");
     if (p.default_value.is_null()) required.push_back(p.name);
     props[p.name] = std::move(s);
   }

@@ -9,7 +9,7 @@ using namespace authoring_test;
 TEST(BlocksMarkdown, CommittedReferenceIsCurrent) {
   const auto out = sbtest::superblock("blocks --markdown");
   ASSERT_EQ(out.exit_code, 0) << out.output;
-  EXPECT_EQ(out.output, readFile(source("docs/blocks.md")))
+  EXPECT_TRUE(out.output == readFile(source("docs/blocks.md")))
       << "docs/blocks.md is stale: run superblock blocks --markdown --out docs/blocks.md";
 }
 

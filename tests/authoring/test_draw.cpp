@@ -32,12 +32,12 @@ const char* kNested = R"({"format": "superblock/1", "name": "nested",
     {"id": "out", "type": "Terminator"}],
   "connections": [["src.y", "ctrl.r"], ["ctrl.u", "hold.u"], ["hold.y", "out.u"]]})";
 
-// c -> sum.u1; sum.y -> g -> sum.u2: Sum and Gain both feed through.
+// c -> sum.u1; sum.y -> g -> sum.u2: Sum and g (a state space with D != 0) both feed through.
 const char* kLoop = R"({"format": "superblock/1", "name": "loop",
   "blocks": [
     {"id": "c", "type": "Constant", "params": {"value": 1}},
     {"id": "sum", "type": "Sum", "params": {"signs": "+-"}},
-    {"id": "g", "type": "Gain", "params": {"K": 0.5}},
+    {"id": "g", "type": "StateSpace", "params": {"A": [[-1]], "B": [[1]], "C": [[1]], "D": [[0.5]]}},
     {"id": "x", "type": "Integrator"}],
   "connections": [["c.y", "sum.u1"], ["g.y", "sum.u2"], ["sum.y", "g.u"], ["sum.y", "x.u"]]})";
 
@@ -56,7 +56,7 @@ std::string vertexId(const std::string& dot, const std::string& path) {
 // The attributes of the edge from vertex a to vertex b ("" when there is none).
 std::string edge(const std::string& dot, const std::string& a, const std::string& b) {
   std::smatch m;
-  const std::regex re("\\n" + a + "->" + b + " ?\\[([^\\n]*)\\];");
+  const std::regex re("\\n" + a + " -> " + b + "\\[([^\\n]*)\\];");
   return std::regex_search(dot, m, re) ? std::string(m[1]) : std::string("none");
 }
 
@@ -92,8 +92,8 @@ TEST(Draw, DiscreteRatesGetOneColourEach) {
   // The gain's only input comes from the constant source: constant, grey.
   EXPECT_NE(k.find("fillcolor=\"#e0e0e0\""), std::string::npos) << k;
   // The legend lists both rates with their colours, shortest period first.
-  const auto l1 = dot.find("label=\"T = 0.01 s\"");
-  const auto l2 = dot.find("label=\"T = 0.05 s\"");
+  const auto l1 = dot.find("label=\"ts = 0.01 s\"");
+  const auto l2 = dot.find("label=\"ts = 0.05 s\"");
   ASSERT_NE(l1, std::string::npos) << dot;
   ASSERT_NE(l2, std::string::npos) << dot;
   EXPECT_NE(dot.find("subgraph cluster_legend {"), std::string::npos);

@@ -13,12 +13,12 @@ using nlohmann::json;
 
 TEST(Schema, CommittedSchemaIsTheGeneratedOne) {
   const json committed = json::parse(readFile(source("diagrams/superblock.schema.json")));
-  EXPECT_EQ(superblock::diagramSchema(registry()), committed)
+  EXPECT_TRUE(superblock::diagramSchema(registry()) == committed)
       << "diagrams/superblock.schema.json is stale: run superblock schema --out diagrams/superblock.schema.json";
   // The CLI writes the same schema, byte for byte.
   const auto out = sbtest::superblock("schema");
   ASSERT_EQ(out.exit_code, 0) << out.output;
-  EXPECT_EQ(out.output, readFile(source("diagrams/superblock.schema.json")));
+  EXPECT_TRUE(out.output == readFile(source("diagrams/superblock.schema.json")));
 }
 
 TEST(Schema, EveryBlockTypeHasExactlyItsParameters) {
