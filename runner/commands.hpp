@@ -16,6 +16,9 @@ int linearizeCommand(const QStringList& args);
 int analyzeCommand(const QStringList& args);
 int sweepCommand(const QStringList& args);
 int reportCommand(const QStringList& args);
+int schemaCommand(const QStringList& args);
+int drawCommand(const QStringList& args);
+int fmtCommand(const QStringList& args);
 
 // Options shared by linearize and analyze: --at, --block, --inputs, --outputs, --delta, --json.
 void addLinearizeOptions(QCommandLineParser& parser);
