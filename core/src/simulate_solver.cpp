@@ -20,7 +20,7 @@ namespace {
 namespace odeint = boost::numeric::odeint;
 using State = std::vector<double>;
 
-// The odeint system; copied by value into every odeint call, so it only holds pointers.
+// The odeint system (Model::stage: only the blocks a derivative depends on); copied by value into every odeint call, so it only holds pointers.
 struct Stages {
   Model* model;
   std::int64_t tick;
@@ -29,8 +29,7 @@ struct Stages {
     *stage_t = t;
     std::copy(x.begin(), x.end(), model->continuousStates().begin());
     const StepContext ctx{t, false, tick};
-    model->outputs(ctx);
-    model->derivatives(ctx);
+    model->stage(ctx);
     const std::vector<double>& dx = model->stateDerivatives();
     std::copy(dx.begin(), dx.end(), dxdt.begin());
   }

@@ -1,0 +1,31 @@
+# Benchmarks (issue 6): Google Benchmark programs, run by scripts/bench.sh; docs/performance.md.
+find_package(benchmark REQUIRED)
+
+# The hand-fused flagship loop, shared by the engine-overhead benchmark and tests/perf.
+add_library(superblock_bench_fused STATIC fused/flagship_fused.cpp)
+target_include_directories(superblock_bench_fused PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/fused)
+target_link_libraries(superblock_bench_fused PUBLIC superblock_adaptive_kernels Eigen3::Eigen
+  nlohmann_json::nlohmann_json PRIVATE Boost::headers)
+
+# Plugin loading, diagram paths and the generated chains.
+add_library(superblock_bench_support STATIC support/bench_support.cpp)
+target_include_directories(superblock_bench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(superblock_bench_support PUBLIC superblock_core)
+target_compile_definitions(superblock_bench_support PRIVATE
+  SUPERBLOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SUPERBLOCK_PLUGIN_DIR="${SUPERBLOCK_PLUGIN_OUTPUT_DIR}")
+
+function(superblock_add_bench name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE superblock_bench_support benchmark::benchmark)
+  add_dependencies(${name} superblock_std superblock_aero superblock_adaptive)
+endfunction()
+
+superblock_add_bench(bench_engine_overhead engine_overhead.cpp)
+target_link_libraries(bench_engine_overhead PRIVATE superblock_bench_fused)
+superblock_add_bench(bench_realtime realtime.cpp)
+superblock_add_bench(bench_growth growth.cpp)
+superblock_add_bench(bench_estimator estimator.cpp)
+target_link_libraries(bench_estimator PRIVATE superblock_adaptive_kernels)
+add_executable(peer_check peers/peer_check.cpp)
+target_link_libraries(peer_check PRIVATE superblock_core)

@@ -1,0 +1,34 @@
+// Engine overhead: the flagship scenario simulated by the engine (load and compile outside the
+// timed loop) against the hand-fused loop calling the same kernels (bench/fused). Their ratio is
+// the framework's cost; tests/perf checks both produce the same signals.
+#include <benchmark/benchmark.h>
+
+#include "bench_support.hpp"
+#include "flagship_fused.hpp"
+
+namespace {
+
+void BM_Flagship_Engine(benchmark::State& state) {
+  auto model = superblock_bench::loadAndCompile(superblock_bench::flagshipPath());
+  for (auto _ : state) {
+    superblock::RunResult r = superblock::simulate(*model);
+    if (!r.complete) state.SkipWithError("flagship run incomplete");
+    benchmark::DoNotOptimize(r.samples.data());
+  }
+  state.counters["rtf"] = benchmark::Counter(10.0, benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_Flagship_Engine)->Unit(benchmark::kMillisecond);
+
+void BM_Flagship_HandFused(benchmark::State& state) {
+  superblock_bench::FlagshipFused fused(superblock_bench::thesisDir());
+  for (auto _ : state) {
+    fused.run();
+    benchmark::DoNotOptimize(fused.samples().data());
+  }
+  state.counters["rtf"] = benchmark::Counter(10.0, benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_Flagship_HandFused)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,108 @@
+#!/usr/bin/env python3
+"""The table of scripts/bench.sh: minimum over repetitions of every benchmark, against the targets
+of issue 6. usage: report.py <results dir> <peer t_final>"""
+import json
+import sys
+from pathlib import Path
+
+out = Path(sys.argv[1])
+peer_tf = float(sys.argv[2])
+UNIT = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
+
+
+def gbench(name):
+    """{benchmark name: (min real time s, counters of that run)} over the repetitions."""
+    f = out / f"{name}.json"
+    if not f.exists():
+        return {}
+    best = {}
+    for b in json.loads(f.read_text())["benchmarks"]:
+        if b.get("run_type") != "iteration":
+            continue
+        t = b["real_time"] * UNIT[b["time_unit"]]
+        n = b["run_name"]
+        if n not in best or t < best[n][0]:
+            best[n] = (t, b)
+    return best
+
+
+def hyper(name):
+    f = out / f"{name}.json"
+    if not f.exists():
+        return None
+    return min(json.loads(f.read_text())["results"][0]["times"])
+
+
+def fmt(t):
+    for u, s in (("s", 1.0), ("ms", 1e-3), ("us", 1e-6), ("ns", 1e-9)):
+        if t >= s:
+            return f"{t / s:.3g} {u}"
+    return f"{t:.3g} s"
+
+
+rows = []
+def row(what, value, target="", ok=None):
+    mark = "" if ok is None else ("met" if ok else "MISSED")
+    rows.append((what, value, target, mark))
+
+
+eo = gbench("bench_engine_overhead")
+if "BM_Flagship_Engine" in eo and "BM_Flagship_HandFused" in eo:
+    te, tf = eo["BM_Flagship_Engine"][0], eo["BM_Flagship_HandFused"][0]
+    row("flagship 10 s, engine simulate()", fmt(te))
+    row("flagship 10 s, hand-fused loop", fmt(tf))
+    row("engine / hand-fused", f"{te / tf:.2f}", "<= 1.2", te / tf <= 1.2)
+
+rt = gbench("bench_realtime")
+if "BM_Flagship_RealTimeFactor_Simulate" in rt:
+    t = rt["BM_Flagship_RealTimeFactor_Simulate"][0]
+    row("real-time factor, simulation alone", f"{10.0 / t:.0f}x", ">= 2000x", 10.0 / t >= 2000)
+if "BM_Flagship_LoadCompile" in rt:
+    row("flagship load + compile", fmt(rt["BM_Flagship_LoadCompile"][0]))
+cli = hyper("cli_flagship")
+if cli:
+    row("real-time factor, CLI end to end (hyperfine)", f"{10.0 / cli:.0f}x ({fmt(cli)})")
+
+gr = gbench("bench_growth")
+for n in (10, 100, 1000, 10000):
+    k = f"BM_StepCost_vs_Blocks/{n}"
+    if k in gr:
+        t, b = gr[k]
+        steps = b["steps"]
+        row(f"chain of {n} blocks: per step / per block-step", f"{fmt(t / steps)} / {fmt(t / steps / n)}")
+for n in (1, 10, 100):
+    k = f"BM_StepCost_vs_SimulatedTime/{n}"
+    if k in gr:
+        t, b = gr[k]
+        row(f"chain of 100 blocks, {n} s simulated: per step", fmt(t / b["steps"]))
+for n in (10, 100, 1000, 10000):
+    k = f"BM_LoadAndCompile_vs_Blocks/{n}"
+    if k in gr:
+        row(f"load + compile, {n} blocks", fmt(gr[k][0]))
+k = "BM_Issue7_LoadCheckCompile_10000Blocks_Under1s"
+if k in gr:
+    row("issue 7: 10,000 blocks load, check, compile", fmt(gr[k][0]), "< 1 s", gr[k][0] < 1.0)
+
+es = gbench("bench_estimator")
+for p in (4, 20, 40):
+    u, c = es.get(f"BM_Hagglund_UD/{p}"), es.get(f"BM_Covariance_RLS/{p}")
+    if u and c:
+        row(f"estimator update, p = {p}: U-D / covariance", f"{fmt(u[0])} / {fmt(c[0])}")
+
+peer = {n: hyper(f"peer_{n}") for n in ("superblock", "octave", "xcos")}
+if all(peer.values()):
+    for n, t in peer.items():
+        row(f"peer PI loop {peer_tf:.0f} s, {n} (end to end): per simulated s", f"{fmt(t / peer_tf)} ({fmt(t)})")
+    for n in ("octave", "xcos"):
+        r = peer[n] / peer["superblock"]
+        row(f"{n} / superblock", f"{r:.1f}x", ">= 10x", r >= 10)
+chk = out / "peer_check.txt"
+if chk.exists():
+    for line in chk.read_text().splitlines()[1:]:
+        row("accuracy vs exact ZOH: " + Path(line.split(":")[0]).name, line.split(": ", 1)[1], "<= 1e-8")
+
+w = [max(len(str(r[i])) for r in rows + [("result", "value", "target", "")]) for i in range(4)]
+print("| " + " | ".join(h.ljust(w[i]) for i, h in enumerate(("result", "value", "target", ""))) + " |")
+print("|" + "|".join("-" * (x + 2) for x in w) + "|")
+for r in rows:
+    print("| " + " | ".join(str(c).ljust(w[i]) for i, c in enumerate(r)) + " |")

@@ -1,0 +1,7 @@
+# The hand-fused flagship loop of the benchmarks (bench/fused) against the engine.
+if(SUPERBLOCK_BUILD_BENCH)
+  superblock_add_test(test_perf
+    SOURCES test_fused_matches_engine.cpp test_fast_paths.cpp
+    LIBS superblock_bench_fused
+    PLUGINS superblock_std superblock_aero superblock_adaptive)
+endif()
