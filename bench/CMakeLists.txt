@@ -23,6 +23,7 @@ endfunction()
 
 superblock_add_bench(bench_engine_overhead engine_overhead.cpp)
 target_link_libraries(bench_engine_overhead PRIVATE superblock_bench_fused)
+target_include_directories(bench_engine_overhead PRIVATE "${PROJECT_SOURCE_DIR}/core/src")
 superblock_add_bench(bench_realtime realtime.cpp)
 superblock_add_bench(bench_growth growth.cpp)
 superblock_add_bench(bench_estimator estimator.cpp)

@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include "bench_support.hpp"
+#include "simulate_internal.hpp"  // core/src: the stage-pruning switch
 #include "flagship_fused.hpp"
 
 namespace {
@@ -18,6 +19,20 @@ void BM_Flagship_Engine(benchmark::State& state) {
   state.counters["rtf"] = benchmark::Counter(10.0, benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_Flagship_Engine)->Unit(benchmark::kMillisecond);
+
+// The same with every Continuous block evaluated at every solver stage (before stage pruning).
+void BM_Flagship_Engine_FullStages(benchmark::State& state) {
+  auto model = superblock_bench::loadAndCompile(superblock_bench::flagshipPath());
+  superblock::setStagePruning(false);
+  for (auto _ : state) {
+    superblock::RunResult r = superblock::simulate(*model);
+    if (!r.complete) state.SkipWithError("flagship run incomplete");
+    benchmark::DoNotOptimize(r.samples.data());
+  }
+  superblock::setStagePruning(true);
+  state.counters["rtf"] = benchmark::Counter(10.0, benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_Flagship_Engine_FullStages)->Unit(benchmark::kMillisecond);
 
 void BM_Flagship_HandFused(benchmark::State& state) {
   superblock_bench::FlagshipFused fused(superblock_bench::thesisDir());

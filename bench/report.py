@@ -27,10 +27,12 @@ def gbench(name):
 
 
 def hyper(name):
+    """Minimum wall time over the hyperfine runs, and the mean CPU time (user + system)."""
     f = out / f"{name}.json"
     if not f.exists():
         return None
-    return min(json.loads(f.read_text())["results"][0]["times"])
+    r = json.loads(f.read_text())["results"][0]
+    return min(r["times"]), r["user"] + r["system"]
 
 
 def fmt(t):
@@ -50,6 +52,8 @@ eo = gbench("bench_engine_overhead")
 if "BM_Flagship_Engine" in eo and "BM_Flagship_HandFused" in eo:
     te, tf = eo["BM_Flagship_Engine"][0], eo["BM_Flagship_HandFused"][0]
     row("flagship 10 s, engine simulate()", fmt(te))
+    if "BM_Flagship_Engine_FullStages" in eo:
+        row("flagship 10 s, engine without stage pruning", fmt(eo["BM_Flagship_Engine_FullStages"][0]))
     row("flagship 10 s, hand-fused loop", fmt(tf))
     row("engine / hand-fused", f"{te / tf:.2f}", "<= 1.2", te / tf <= 1.2)
 
@@ -61,7 +65,8 @@ if "BM_Flagship_LoadCompile" in rt:
     row("flagship load + compile", fmt(rt["BM_Flagship_LoadCompile"][0]))
 cli = hyper("cli_flagship")
 if cli:
-    row("real-time factor, CLI end to end (hyperfine)", f"{10.0 / cli:.0f}x ({fmt(cli)})")
+    row("real-time factor, CLI end to end (hyperfine, wall / CPU)",
+        f"{10.0 / cli[0]:.0f}x / {10.0 / cli[1]:.0f}x ({fmt(cli[0])} / {fmt(cli[1])})")
 
 gr = gbench("bench_growth")
 for n in (10, 100, 1000, 10000):
@@ -91,11 +96,13 @@ for p in (4, 20, 40):
 
 peer = {n: hyper(f"peer_{n}") for n in ("superblock", "octave", "xcos")}
 if all(peer.values()):
-    for n, t in peer.items():
-        row(f"peer PI loop {peer_tf:.0f} s, {n} (end to end): per simulated s", f"{fmt(t / peer_tf)} ({fmt(t)})")
+    for n, (t, c) in peer.items():
+        row(f"peer PI loop {peer_tf:.0f} s, {n} end to end: per simulated s, wall / CPU",
+            f"{fmt(t / peer_tf)} / {fmt(c / peer_tf)}")
     for n in ("octave", "xcos"):
-        r = peer[n] / peer["superblock"]
-        row(f"{n} / superblock", f"{r:.1f}x", ">= 10x", r >= 10)
+        r = peer[n][0] / peer["superblock"][0]
+        rc = peer[n][1] / peer["superblock"][1]
+        row(f"{n} / superblock (wall / CPU)", f"{r:.1f}x / {rc:.1f}x", ">= 10x", min(r, rc) >= 10)
 chk = out / "peer_check.txt"
 if chk.exists():
     for line in chk.read_text().splitlines()[1:]:

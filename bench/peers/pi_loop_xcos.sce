@@ -2,7 +2,7 @@
 // scs_m and run with xcos_simulate(scs_m, 4) (no display). CLSS: the Mach 0.9 plant of Table A-2
 // (data/afti_f16.json) as a continuous state-space block; DLSS: Porter's PI law u = K1 e + K2 Z,
 // Z(k+1) = Z(k) + T e(k), K1 = H^-1 Sigma, K2 = rho K1, H = C Psi, clocked at T by SampleCLK;
-// TOWS_c logs y every tick. Solver LSodar with atol = rtol = 1e-12 (matched accuracy: the output
+// TOWS_c logs y every tick. Solver LSodar with atol = rtol = 1e-10 (matched accuracy: the output
 // within 1e-8 of the exact ZOH solution).
 // usage: scilab-cli -nwni -quit -f pi_loop_xcos.sce -args <afti_f16.json> <t_final> <out.csv>
 args = sciargs();
@@ -32,7 +32,7 @@ N = round(t_final / T);
 format("v", 25);  // sci2exp below: full double precision in the context
 scs_m = scicos_diagram();
 scs_m.props.tf = t_final + T / 2;  // the last tick at t_final is logged
-scs_m.props.tol = [1e-12; 1e-12; 1e-10; t_final + 1; 0; 0; 0];  // atol rtol ttol deltat scale solver(LSodar) hmax
+scs_m.props.tol = [1e-10; 1e-10; 1e-10; t_final + 1; 0; 0; 0];  // atol rtol ttol deltat scale solver(LSodar) hmax
 // Block parameters are expressions evaluated in the diagram context, as in the editor.
 scs_m.props.context = ["Ap = " + sci2exp(A, 0); "Bp = " + sci2exp(B, 0); "Cp = " + sci2exp(C, 0);
                        "K1 = " + sci2exp(K1, 0); "K2 = " + sci2exp(K2, 0); "T = " + sci2exp(T, 0)];

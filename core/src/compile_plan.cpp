@@ -105,23 +105,6 @@ void Compiler::allocate() {
     if (mb.nx > 0) m.deriv_list_.push_back(f);
   }
 
-  // Stage list: the Continuous blocks with states, and every Continuous block feeding an input of
-  // one already in the list (all inputs, conservatively: derivatives() may read any of them).
-  std::vector<char> needed(m.blocks_.size(), 0);
-  std::vector<int> work;
-  for (int f : m.minor_list_)
-    if (m.blocks_[f].nx > 0) needed[f] = 1, work.push_back(f);
-  while (!work.empty()) {
-    const int c = work.back();
-    work.pop_back();
-    for (int sig : m.blocks_[c].inputs) {
-      const int b = m.signal_list_[sig].block;
-      if (!needed[b] && m.blocks_[b].sample_time.isContinuous()) needed[b] = 1, work.push_back(b);
-    }
-  }
-  for (int f : m.minor_list_)
-    if (needed[f]) m.stage_list_.push_back(f);
-
   // Every named port, resolved to the signal behind it.
   for (const Node& n : nodes_) {
     for (int p = 0; p < n.numOut(); ++p)

@@ -36,6 +36,9 @@ Error blockFailure(const Model& m, int block, double t, const std::exception& e)
 // The first non-finite signal element, as an Error naming its block and port; nullopt if none.
 std::optional<Error> checkFinite(const Model& m, double t) {
   const std::vector<double>& s = m.signalBuffer();
+  // Fast path, every major step: one vectorised pass (Eigen); the element is located only on failure.
+  if (Eigen::Map<const Eigen::ArrayXd>(s.data(), static_cast<Eigen::Index>(s.size())).allFinite())
+    return std::nullopt;
   std::size_t bad = 0;
   for (; bad < s.size(); ++bad)
     if (!std::isfinite(s[bad])) break;
@@ -117,7 +120,8 @@ RunResult simulate(Model& m) {
     }
   } catch (const std::exception& e) {
     const double when = in_stage ? integrator->stageTime() : t;
-    r.error = blockFailure(m, integrator->failed() ? -1 : m.currentBlock(), when, e);
+    const int who = in_stage && integrator->stageBlock() >= 0 ? integrator->stageBlock() : m.currentBlock();
+    r.error = blockFailure(m, integrator->failed() ? -1 : who, when, e);
   } catch (...) {
     r.error = Error(ErrorCode::BlockFailure, blockAt(m, m.currentBlock(), t),
                     "threw an exception that is not a std::exception");

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "superblock/model.hpp"
 
@@ -18,13 +19,30 @@ class Integrator {
   virtual void advance(double t, double h, std::int64_t tick) = 0;
   // Time of the last stage evaluated (to date a failure).
   double stageTime() const { return stage_t_; }
+  // The block whose stage output() ran last, -1 once the derivatives pass started (then
+  // Model::currentBlock() names it).
+  int stageBlock() const { return stage_block_; }
   // True when the integrator itself gave up (not a block).
   bool failed() const { return failed_; }
 
  protected:
   double stage_t_ = 0.0;
+  int stage_block_ = -1;
   bool failed_ = false;
 };
+
+// Stage pruning: at solver stages only the Continuous blocks whose outputs reach a block with
+// continuous states run output() (then every derivatives()). The other Continuous blocks' stage
+// outputs are never read before the next major step recomputes them (discrete blocks, logs and
+// the finiteness check run at major steps only), so the states are the same as with
+// Model::outputs() + Model::derivatives(). Model::outputs() itself is unchanged (linearisation
+// reads root outports at stages).
+// The pruned list, in order: the blocks with states, and every Continuous block feeding any input
+// of one already in the list (all inputs, conservatively: derivatives() may read any of them).
+std::vector<int> stageBlocks(const Model& model);
+// On by default; off evaluates every Continuous block at every stage (the reference, for tests).
+void setStagePruning(bool on);
+bool stagePruning();
 
 // rk4 (runge_kutta4), euler, or dopri5 (controlled runge_kutta_dopri5 with the model's rtol and
 // atol, landing exactly on every major step). The solver name was checked by compile().

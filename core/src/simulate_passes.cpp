@@ -55,19 +55,6 @@ void Model::outputs(const StepContext& ctx) {
   }
 }
 
-void Model::stage(const StepContext& ctx) {
-  if (!prune_stages_) {
-    outputs(ctx);
-    derivatives(ctx);
-    return;
-  }
-  for (int i : stage_list_) {
-    current_ = i;
-    blocks_[i].block->output(ctx);
-  }
-  derivatives(ctx);
-}
-
 void Model::updates(const StepContext& ctx) {
   for (int i : update_list_) {
     ModelBlock& b = blocks_[i];

@@ -20,16 +20,40 @@ namespace {
 namespace odeint = boost::numeric::odeint;
 using State = std::vector<double>;
 
-// The odeint system (Model::stage: only the blocks a derivative depends on); copied by value into every odeint call, so it only holds pointers.
+bool g_prune = true;
+
+// What one solver stage evaluates: the pruned blocks (or every Continuous one), fixed before t = 0.
+struct StagePass {
+  std::vector<int> index;
+  std::vector<Block*> block;
+  explicit StagePass(Model& m) {
+    if (g_prune) {
+      index = stageBlocks(m);
+    } else {
+      for (int f : m.order())
+        if (m.blocks()[f].sample_time.isContinuous()) index.push_back(f);
+    }
+    for (int f : index) block.push_back(m.block(f).block.get());
+  }
+};
+
+// The odeint system; copied by value into every odeint call, so it only holds pointers.
 struct Stages {
   Model* model;
+  const StagePass* pass;
   std::int64_t tick;
   double* stage_t;
+  int* stage_block;
   void operator()(const State& x, State& dxdt, double t) const {
     *stage_t = t;
     std::copy(x.begin(), x.end(), model->continuousStates().begin());
     const StepContext ctx{t, false, tick};
-    model->stage(ctx);
+    for (std::size_t k = 0; k < pass->block.size(); ++k) {
+      *stage_block = pass->index[k];
+      pass->block[k]->output(ctx);
+    }
+    *stage_block = -1;
+    model->derivatives(ctx);
     const std::vector<double>& dx = model->stateDerivatives();
     std::copy(dx.begin(), dx.end(), dxdt.begin());
   }
@@ -38,16 +62,17 @@ struct Stages {
 template <class Stepper>
 class FixedStep final : public Integrator {
  public:
-  explicit FixedStep(Model& m) : m_(m), xs_(m.continuousStates()) { stepper_.adjust_size(xs_); }
+  explicit FixedStep(Model& m) : m_(m), pass_(m), xs_(m.continuousStates()) { stepper_.adjust_size(xs_); }
   void advance(double t, double h, std::int64_t tick) override {
     std::vector<double>& x = m_.continuousStates();
     std::copy(x.begin(), x.end(), xs_.begin());
-    stepper_.do_step(Stages{&m_, tick, &stage_t_}, xs_, t, h);
+    stepper_.do_step(Stages{&m_, &pass_, tick, &stage_t_, &stage_block_}, xs_, t, h);
     std::copy(xs_.begin(), xs_.end(), x.begin());
   }
 
  private:
   Model& m_;
+  StagePass pass_;
   State xs_;
   Stepper stepper_;
 };
@@ -61,6 +86,7 @@ class Dopri5 final : public Integrator {
  public:
   explicit Dopri5(Model& m)
       : m_(m),
+        pass_(m),
         xs_(m.continuousStates()),
         stepper_(Checker(m.simulation().atol, m.simulation().rtol)),
         dt_(m.simulation().step) {
@@ -74,7 +100,7 @@ class Dopri5 final : public Integrator {
     // Inputs held from discrete blocks and X may have changed at the major step: the FSAL
     // derivative of the previous interval is stale.
     stepper_.reset();
-    const Stages sys{&m_, tick, &stage_t_};
+    const Stages sys{&m_, &pass_, tick, &stage_t_, &stage_block_};
     const double t1 = t + h;
     double tt = t;
     int rejected = 0;
@@ -101,12 +127,36 @@ class Dopri5 final : public Integrator {
 
  private:
   Model& m_;
+  StagePass pass_;
   State xs_;
   Controlled stepper_;
   double dt_;  // the step size the controller suggests
 };
 
 }  // namespace
+
+std::vector<int> stageBlocks(const Model& m) {
+  const std::vector<ModelBlock>& blocks = m.blocks();
+  std::vector<char> needed(blocks.size(), 0);
+  std::vector<int> work;
+  for (int f : m.order())
+    if (blocks[f].nx > 0) needed[f] = 1, work.push_back(f);
+  while (!work.empty()) {
+    const int c = work.back();
+    work.pop_back();
+    for (int sig : blocks[c].inputs) {
+      const int b = m.signalList()[sig].block;
+      if (!needed[b] && blocks[b].sample_time.isContinuous()) needed[b] = 1, work.push_back(b);
+    }
+  }
+  std::vector<int> list;
+  for (int f : m.order())
+    if (needed[f] && blocks[f].sample_time.isContinuous()) list.push_back(f);
+  return list;
+}
+
+void setStagePruning(bool on) { g_prune = on; }
+bool stagePruning() { return g_prune; }
 
 std::unique_ptr<Integrator> makeIntegrator(Model& model) {
   const std::string& name = model.simulation().solver;

@@ -5,3 +5,6 @@ if(SUPERBLOCK_BUILD_BENCH)
     LIBS superblock_bench_fused
     PLUGINS superblock_std superblock_aero superblock_adaptive)
 endif()
+if(TARGET test_perf)
+  target_include_directories(test_perf PRIVATE "${PROJECT_SOURCE_DIR}/core/src")
+endif()

@@ -1,5 +1,6 @@
 // The engine's fast paths give the same results as the straightforward ones. Stage pruning
-// (Model::stage: at solver stages only the Continuous blocks that feed a state derivative run)
+// (core/src/simulate_internal.hpp: at solver stages only the Continuous blocks that feed a state
+// derivative run)
 // must leave every logged sample bit for bit unchanged, with each solver, on the flagship and on
 // a generated chain mixing continuous and discrete blocks; and it must actually prune.
 #include <algorithm>
@@ -13,6 +14,7 @@
 #include "superblock/model.hpp"
 #include "superblock/plugin_loader.hpp"
 #include "superblock/registry.hpp"
+#include "simulate_internal.hpp"  // core/src: the stage-pruning switch
 
 namespace {
 
@@ -68,12 +70,13 @@ Both runBoth(const nlohmann::json& doc, const std::filesystem::path& as_file) {
   const superblock::DiagramNode d = superblock::loadDiagram(doc, as_file, registry(), {});
   auto m = superblock::compile(d, registry());
   Both b;
-  b.stage_blocks = m->stageList().size();
+  b.stage_blocks = superblock::stageBlocks(*m).size();
   for (const auto& blk : m->blocks()) b.minor_blocks += blk.sample_time.isContinuous();
-  EXPECT_TRUE(m->stagePruning());
+  EXPECT_TRUE(superblock::stagePruning());
   b.pruned = superblock::simulate(*m);
-  m->setStagePruning(false);
+  superblock::setStagePruning(false);
   b.full = superblock::simulate(*m);
+  superblock::setStagePruning(true);
   return b;
 }
 
@@ -104,5 +107,26 @@ TEST_P(StagePruning, MixedChainUnchanged) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Solvers, StagePruning, ::testing::Values("rk4", "euler", "dopri5"));
+
+// The finiteness check of every major step is one vectorised pass; the failing element must still
+// be located exactly: element 2 of a width-3 signal, at the first step it overflows.
+TEST(FiniteCheck, LocatesTheElementAndTheStep) {
+  const nlohmann::json doc = {
+      {"format", "superblock/1"}, {"name", "overflow"},
+      {"simulation", {{"t_final", 1.0}, {"step", 0.001}}},
+      {"blocks", {{{"id", "s"}, {"type", "Step"}, {"params", {{"time", 0.25}, {"before", {0.0, 0.0, 0.0}}, {"after", {1.0, -1.0, 1e308}}}}},
+                  {{"id", "g"}, {"type", "Gain"}, {"params", {{"K", 10.0}}}}}},
+      {"connections", nlohmann::json::array({nlohmann::json::array({"s.y", "g.u"})})},
+      {"log", nlohmann::json::array({{{"signal", "g.y"}}})}};
+  const superblock::DiagramNode d = superblock::loadDiagram(doc, thesis() / "overflow.json", registry(), {});
+  auto m = superblock::compile(d, registry());
+  const superblock::RunResult r = superblock::simulate(*m);
+  ASSERT_FALSE(r.complete);
+  ASSERT_TRUE(r.error.has_value());
+  EXPECT_EQ(r.error->code(), superblock::ErrorCode::Numerical);
+  EXPECT_NE(r.error->message().find("element 2 of output 'y' of block 'g' (Gain) is Inf at t=0.25"), std::string::npos)
+      << r.error->message();
+  EXPECT_EQ(r.rows(), 250u);  // t = 0 .. 0.249 kept
+}
 
 }  // namespace

@@ -135,15 +135,6 @@ class Model {
   // ctx.major: output() of every block that hits at ctx.tick, in order. Otherwise (a solver
   // stage): output() of the Continuous blocks, in order, with ctx.major == false.
   void outputs(const StepContext& ctx);
-  // A solver stage of simulate(): output() (ctx.major == false) of only the Continuous blocks whose
-  // outputs reach a block with continuous states, then derivatives(). The other Continuous blocks'
-  // stage outputs are never read before the next major step recomputes them (discrete blocks,
-  // logs and the finiteness check run at major steps only), so the states are the same as with
-  // outputs() + derivatives(); stagePruning(false) restores the full pass (for tests).
-  void stage(const StepContext& ctx);
-  void setStagePruning(bool on) { prune_stages_ = on; }
-  bool stagePruning() const { return prune_stages_; }
-  const std::vector<int>& stageList() const { return stage_list_; }  // block indices, in order
   // update() of the Discrete blocks that hit and of every Continuous block, in order.
   void updates(const StepContext& ctx);
   // derivatives() of the blocks with continuous states.
@@ -162,8 +153,6 @@ class Model {
   std::vector<int> order_;
   std::vector<int> major_list_;   // = order_
   std::vector<int> minor_list_;   // Continuous blocks, in order
-  std::vector<int> stage_list_;   // the Continuous blocks that feed a state derivative, in order
-  bool prune_stages_ = true;
   std::vector<int> update_list_;  // Discrete and Continuous blocks, in order
   std::vector<int> deriv_list_;   // blocks with continuous states, in order
   std::vector<int> root_inports_;
