@@ -11,15 +11,18 @@ UNIT = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
 
 
 def gbench(name):
-    """{benchmark name: (min real time s, counters of that run)} over the repetitions."""
+    """{benchmark name: (min CPU time s, counters of that run)} over the repetitions. CPU time:
+    the machine may be shared; for these single-threaded programs it equals wall time when idle."""
     f = out / f"{name}.json"
-    if not f.exists():
+    try:
+        runs = json.loads(f.read_text())["benchmarks"]
+    except (OSError, ValueError, KeyError):
         return {}
     best = {}
-    for b in json.loads(f.read_text())["benchmarks"]:
+    for b in runs:
         if b.get("run_type") != "iteration":
             continue
-        t = b["real_time"] * UNIT[b["time_unit"]]
+        t = b["cpu_time"] * UNIT[b["time_unit"]]
         n = b["run_name"]
         if n not in best or t < best[n][0]:
             best[n] = (t, b)
@@ -106,7 +109,9 @@ if all(peer.values()):
 chk = out / "peer_check.txt"
 if chk.exists():
     for line in chk.read_text().splitlines()[1:]:
-        row("accuracy vs exact ZOH: " + Path(line.split(":")[0]).name, line.split(": ", 1)[1], "<= 1e-8")
+        path, result = line.split(": ", 1)
+        who = Path(path).parent.name if Path(path).name == "signals.csv" else Path(path).stem
+        row("accuracy vs exact ZOH: " + who, result.replace("|", ""), "<= 1e-8", result.endswith("ok"))
 
 w = [max(len(str(r[i])) for r in rows + [("result", "value", "target", "")]) for i in range(4)]
 print("| " + " | ".join(h.ljust(w[i]) for i, h in enumerate(("result", "value", "target", ""))) + " |")
