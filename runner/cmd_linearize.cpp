@@ -145,9 +145,10 @@ int linearizeCommand(const QStringList& args) {
                           {"set", sets},
                           {"kind", lm.discrete ? "sampled-data" : "continuous"},
                           {"period", lm.discrete ? nlohmann::json(lm.period) : nlohmann::json(nullptr)},
+                          {"frozen", lm.frozen},
                           {"eigenvalues", analysis::complexToJson(roots)}});
       } else {
-        std::cout << analysis::formatRoots(title + (lm.discrete ? ": closed-loop discrete roots"
+        std::cout << analysis::formatFrozen(lm.frozen) << analysis::formatRoots(title + (lm.discrete ? ": closed-loop discrete roots"
                                                                 : ": eigenvalues"),
                                            roots)
                   << "\n";

@@ -1,5 +1,6 @@
 // Finite-difference linearization of a compiled Model (see superblock/analysis/linearize.hpp).
 #include "superblock/analysis/linearize.hpp"
+#include "superblock/internal_state.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -94,10 +95,13 @@ class Linearizer {
   }
 
   LinearModel run() {
-    if (!opt_.block.empty()) return block();
-    for (const ModelBlock& b : m_.blocks())
-      if (b.sample_time.isDiscrete()) return sampled();
-    return continuous();
+    LinearModel lm = dispatch();
+    for (const ModelBlock& b : m_.blocks()) {
+      const bool inside = opt_.block.empty() || b.path == opt_.block ||
+                          b.path.compare(0, opt_.block.size() + 1, opt_.block + "/") == 0;
+      if (inside && dynamic_cast<const InternalState*>(b.block.get())) lm.frozen.push_back(b.path);
+    }
+    return lm;
   }
 
  private:
@@ -105,6 +109,13 @@ class Linearizer {
     char buf[40];
     std::snprintf(buf, sizeof buf, "%.12g", v);
     return buf;
+  }
+
+  LinearModel dispatch() {
+    if (!opt_.block.empty()) return block();
+    for (const ModelBlock& b : m_.blocks())
+      if (b.sample_time.isDiscrete()) return sampled();
+    return continuous();
   }
 
   StepContext major(std::int64_t n) const { return {static_cast<double>(n) * h_, true, n}; }

@@ -34,6 +34,7 @@ nlohmann::json toJson(const LinearModel& lm) {
           {"B", matrixToJson(lm.B)},
           {"C", matrixToJson(lm.C)},
           {"D", matrixToJson(lm.D)},
+          {"frozen", lm.frozen},
           {"eigenvalues", complexToJson(eigenvaluesByModulus(lm.A))}};
 }
 
@@ -114,6 +115,13 @@ std::string formatRoots(const std::string& title, const std::vector<std::complex
   return o.str();
 }
 
+std::string formatFrozen(const std::vector<std::string>& frozen) {
+  if (frozen.empty()) return {};
+  std::string o = "held frozen (memory outside their states, not perturbed):";
+  for (const std::string& p : frozen) o += " " + p;
+  return o + "\n\n";
+}
+
 std::string formatText(const LinearModel& lm) {
   std::ostringstream o;
   if (lm.discrete)
@@ -122,6 +130,7 @@ std::string formatText(const LinearModel& lm) {
   else
     o << "continuous linear model about t = " << formatNumber(lm.at)
       << " s: dx/dt = A x + B u, y = C x + D u\n\n";
+  o << formatFrozen(lm.frozen);
   o << formatMatrix("A", lm.A, lm.states, lm.states) << "\n"
     << formatMatrix("B", lm.B, lm.states, lm.inputs) << "\n"
     << formatMatrix("C", lm.C, lm.outputs, lm.states) << "\n"

@@ -1,4 +1,5 @@
 #include "superblock/block.hpp"
+#include "superblock/internal_state.hpp"
 
 namespace superblock {
 
@@ -63,4 +64,8 @@ void Block::bindStates(double* x, double* dx, double* xd) {
   xd_ = xd;
 }
 
+}  // namespace superblock
+
+namespace superblock {
+InternalState::~InternalState() = default;
 }  // namespace superblock

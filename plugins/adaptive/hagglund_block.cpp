@@ -9,6 +9,7 @@
 #include "adaptive/identifier.hpp"
 #include "adaptive_plugin.hpp"
 #include "superblock/block_type.hpp"
+#include "superblock/internal_state.hpp"
 #include "superblock/registry.hpp"
 
 namespace adaptive_blocks {
@@ -21,7 +22,9 @@ using superblock::Params;
 enum Port { kUDel, kY, kYDel, kA, kB };
 enum Out { kH, kTheta, kFaultR, kPDiag };
 
-class HagglundBlock final : public Block {
+// InternalState: theta, the U-D factors of P, the fault detector and the filters are nonlinear
+// memory, not engine states; linearization holds them frozen (the frozen-parameter loop).
+class HagglundBlock final : public Block, public superblock::InternalState {
  public:
   explicit HagglundBlock(const Params& p) : params_(p), where_(p.blockLocation()) {
     cfg_.mode = p.string("mode") == "full" ? adaptive::EstimationMode::Full : adaptive::EstimationMode::B1;

@@ -5,6 +5,7 @@
 #include "adaptive/performance_index.hpp"
 #include "adaptive_plugin.hpp"
 #include "superblock/block_type.hpp"
+#include "superblock/internal_state.hpp"
 #include "superblock/registry.hpp"
 
 namespace adaptive_blocks {
@@ -14,7 +15,8 @@ using superblock::Block;
 using superblock::ParamKind;
 using superblock::Params;
 
-class PerformanceIndexBlock final : public Block {
+// InternalState: the running integrals of (4-10) do not feed back; linearization holds them.
+class PerformanceIndexBlock final : public Block, public superblock::InternalState {
  public:
   explicit PerformanceIndexBlock(const Params& p)
       : params_(p), start_(p.scalar("start")), fraction_(p.scalar("fraction")) {

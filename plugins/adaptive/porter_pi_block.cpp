@@ -37,11 +37,14 @@ class PorterPIBlock final : public Block {
   }
 
   bool feedthrough(int input, int) const override { return input <= 1; }  // e and H, not the limits
+  // Z lives in the engine's discrete state so that linearization and snapshots see it.
+  int discreteStates() const override { return m_; }
 
   void initialize(const superblock::InitContext& ctx) override {
     cfg_.T = ctx.sample_time.period;
     pi_.emplace(withParamErrors(params_, [&] { return adaptive::PorterPI(cfg_, H0_); }));
     H_.setZero(m_, m_);
+    xd().setZero();
   }
 
   void output(const superblock::StepContext&) override {
@@ -49,10 +52,14 @@ class PorterPIBlock final : public Block {
     for (int r = 0; r < m_; ++r)
       for (int c = 0; c < m_; ++c) H_(r, c) = h[r * m_ + c];
     pi_->setStepResponse(H_);
+    pi_->setIntegral(xd());
     pi_->output(in(0), out(0));
   }
 
-  void update(const superblock::StepContext&) override { pi_->update(in(0), out(0), in(2), in(3)); }
+  void update(const superblock::StepContext&) override {
+    pi_->update(in(0), out(0), in(2), in(3));
+    xd() = pi_->Z();
+  }
 
   nlohmann::json metrics() const override {
     if (!pi_) return nullptr;
@@ -99,7 +106,7 @@ void registerPorterPI(superblock::Registry& registry) {
   info.outputs = {{"u", -1, "surface commands (m)"}};
   info.sample_time = superblock::SampleTimeRule::Discrete;
   info.feedthrough = "u from e and H (not from the limits, which only gate the integrator)";
-  info.states = "discrete, internal: the error integral Z (m)";
+  info.states = "discrete: the error integral Z (m)";
   info.metrics = {{"gain_rejections", "H values rejected as singular, ill-conditioned or not finite"},
                   {"intlim_time", "seconds during which INTLIM held the integrator"},
                   {"intlim_steps", "samples during which INTLIM held the integrator"},

@@ -14,6 +14,8 @@
 
 namespace adaptive_test {
 
+using namespace thesis_tables;  // the printed Tables A-2, A-3 (tests/support)
+
 struct LoopResult {
   double first_fault_time = -1.0;  // first t >= switch-on with r >= r0
   double max_r_after_change = -1.0;

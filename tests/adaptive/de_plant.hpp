@@ -14,6 +14,8 @@
 
 namespace adaptive_test {
 
+using namespace thesis_tables;  // the printed Tables A-2, A-3 (tests/support)
+
 struct DePlant {
   double a[5];            // a_0 = 1, a_1..a_4
   Eigen::Matrix2d B[4];   // B_1..B_4

@@ -61,7 +61,7 @@ json rows(const Eigen::MatrixXd& m) {
 // Mach 0.9 airframe (ZOH DiscreteStateSpace) under CTRL with ADAPT2's estimate, started from the
 // wrong (Mach 0.3) H0 so that the estimator must adapt; P INDX on reference and response.
 json adaptiveLoopDiagram(double t_final, double sf) {
-  const auto af = adaptive_test::airframe(adaptive_test::kMach09Derivatives);
+  const auto af = thesis_tables::airframe(thesis_tables::kMach09Derivatives);
   const auto d = superblock::lti::c2d(af.A, af.B, 0.01);
   json points = json::array();
   for (int k = 0; k <= static_cast<int>(std::lround(t_final / 0.01)) + 1; ++k) {
@@ -83,7 +83,7 @@ json adaptiveLoopDiagram(double t_final, double sf) {
         {{"id", "lo"}, {"type", "Constant"}, {"params", {{"value", {-1e9, -1e9}}}}},
         {{"id", "ctrl"}, {"type", "SuperBlock"}, {"diagram", "ctrl.json"}, {"sample_time", 0.01}},
         {{"id", "adapt2"}, {"type", "SuperBlock"}, {"diagram", "adapt2.json"}, {"sample_time", 0.01},
-         {"params", {{"scale_factor", sf}, {"H0", json(adaptive_test::kMach03B1)}}}},
+         {"params", {{"scale_factor", sf}, {"H0", json(thesis_tables::kMach03B1)}}}},
         {{"id", "pindx"}, {"type", "SuperBlock"}, {"diagram", "pindx.json"}}}},
       {"connections",
        connections({{"ref.y", "ctrl.r"}, {"plant.y", "ctrl.y"}, {"adapt2.H", "ctrl.H"}, {"up.y", "ctrl.pos_upper"},
@@ -120,7 +120,7 @@ TEST(AdaptiveBlocks, ThesisSuperblocksReproduceTheKernelLoop) {
   loop.change_time = 1e9;
   loop.t_final = t_final;
   loop.id.scale_factor = 100.0;
-  loop.id.H0 = adaptive_test::b1Matrix(adaptive_test::kMach03B1);
+  loop.id.H0 = thesis_tables::b1Matrix(thesis_tables::kMach03B1);
   const auto kernel = loop.run();
 
   const json& m = res.metrics.at("adapt2/adapt");
@@ -129,7 +129,7 @@ TEST(AdaptiveBlocks, ThesisSuperblocksReproduceTheKernelLoop) {
       EXPECT_NEAR(m["H"][r][c].get<double>(), kernel.H_final(r, c), 1e-9 * std::abs(kernel.H_final(r, c)));
   // It adapted from the Mach 0.3 start to the Mach 0.9 plant, through the fault detector.
   for (int k = 0; k < 4; ++k)
-    EXPECT_NEAR(m["H"][k / 2][k % 2].get<double>(), adaptive_test::kMach09B1[k], 1e-3 * std::abs(adaptive_test::kMach09B1[k]));
+    EXPECT_NEAR(m["H"][k / 2][k % 2].get<double>(), thesis_tables::kMach09B1[k], 1e-3 * std::abs(thesis_tables::kMach09B1[k]));
   EXPECT_NEAR(m["first_fault_time"].get<double>(), kernel.first_fault_time, 1e-9);
   EXPECT_EQ(m["health"]["skipped_updates"].get<int>(), 0);
 
@@ -138,7 +138,7 @@ TEST(AdaptiveBlocks, ThesisSuperblocksReproduceTheKernelLoop) {
   const std::size_t ncol = res.columns.size();
   for (std::size_t row = 0; row < res.rows(); ++row) {
     if (res.samples[row * ncol + t] > 1.995) break;
-    ASSERT_EQ(res.samples[row * ncol + h0], adaptive_test::kMach03B1[0]);
+    ASSERT_EQ(res.samples[row * ncol + h0], thesis_tables::kMach03B1[0]);
   }
   // CTRL accepted every estimate.
   EXPECT_EQ(res.metrics.at("ctrl/law")["gain_rejections"].get<int>(), 0);
@@ -163,7 +163,7 @@ TEST(AdaptiveBlocks, StepLoopDoesNotAllocate) {
   // counted (malloc interposed: operator new and Eigen both go through it). A and B switch to the
   // Mach 0.3 airframe at 1 s, so ADAPT recomputes its fixed part inside the loop.
   json doc = adaptiveLoopDiagram(3.0, 1.0);
-  const auto a3 = adaptive_test::airframe(adaptive_test::kMach03Derivatives);
+  const auto a3 = thesis_tables::airframe(thesis_tables::kMach03Derivatives);
   doc["blocks"].push_back({{"id", "A3"}, {"type", "Constant"}, {"params", {{"value", flat(a3.A)}}}});
   doc["blocks"].push_back({{"id", "B3"}, {"type", "Constant"}, {"params", {{"value", flat(a3.B)}}}});
   doc["blocks"].push_back({{"id", "chg"}, {"type", "Step"}, {"params", {{"time", 1.0}, {"after", 1.0}}}});

@@ -22,11 +22,11 @@ using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
 const DePlant& mach09() {
-  static const DePlant p = DePlant::fromTable(adaptive_test::kMach09Derivatives);
+  static const DePlant p = DePlant::fromTable(thesis_tables::kMach09Derivatives);
   return p;
 }
 const DePlant& mach03() {
-  static const DePlant p = DePlant::fromTable(adaptive_test::kMach03Derivatives);
+  static const DePlant p = DePlant::fromTable(thesis_tables::kMach03Derivatives);
   return p;
 }
 

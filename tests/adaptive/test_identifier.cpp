@@ -37,15 +37,15 @@ TEST(Identifier, AdaptiveLoopTracksTheMach03StepResponseMatrix) {
     EXPECT_TRUE(held);
     EXPECT_GE(res.first_fault_time, 6.0);
     EXPECT_LE(res.first_fault_time, 7.5);
-    expectNearTable(res.H_final, adaptive_test::kMach03B1, 1e-3);
+    expectNearTable(res.H_final, thesis_tables::kMach03B1, 1e-3);
     EXPECT_LT(res.max_abs_y, 50.0);  // deg, deg/s: the loop stayed stable
   }
 }
 
 TEST(Identifier, FixedPartCurrentOrNominal) {
   // "current" follows the plant's A, B; "nominal" latches the fixed part at switch-on.
-  const auto a3 = adaptive_test::airframe(adaptive_test::kMach03Derivatives);
-  const auto a9 = adaptive_test::airframe(adaptive_test::kMach09Derivatives);
+  const auto a3 = thesis_tables::airframe(thesis_tables::kMach03Derivatives);
+  const auto a9 = thesis_tables::airframe(thesis_tables::kMach09Derivatives);
   const double a1_03 = superblock::lti::differenceEquation(a3.A, a3.B, a3.C, 0.01).A[0](0, 0);
   const double a1_09 = superblock::lti::differenceEquation(a9.A, a9.B, a9.C, 0.01).A[0](0, 0);
   for (FixedPart fp : {FixedPart::Current, FixedPart::Nominal}) {
@@ -64,9 +64,9 @@ TEST(Identifier, RegressionUsesConditionedDelayedSamples) {
   // Target Delta_f y(k), B1-mode regressor Delta_f u(k-1)/SF in the block of output i, and
   // omega_i = sum_{j>=2} B_j(i,:) Delta_f u(k-j) - sum_j a_j Delta_f y_i(k-j), eqs (3-12), (4-13..15).
   IdentifierConfig cfg;
-  const auto af = adaptive_test::airframe(adaptive_test::kMach09Derivatives);
+  const auto af = thesis_tables::airframe(thesis_tables::kMach09Derivatives);
   cfg.C = af.C;
-  cfg.H0 = adaptive_test::b1Matrix(adaptive_test::kMach09B1);
+  cfg.H0 = thesis_tables::b1Matrix(thesis_tables::kMach09B1);
   cfg.scale_factor = 100.0;
   StepResponseIdentifier id(4, cfg);
   const auto de = superblock::lti::differenceEquation(af.A, af.B, af.C, 0.01);
@@ -106,7 +106,7 @@ TEST(Identifier, FullModeParameterVectorAndHealth) {
   // theta = SF [B_1 rows, ..., B_N rows, a_1..a_N] (C-1), initialised from the plant's
   // difference equation with B_1 = H0; estimating it in the loop must stay numerically healthy
   // (the thesis' loop went unstable in this mode, 5.3.5, but the estimator must not break).
-  const auto af = adaptive_test::airframe(adaptive_test::kMach09Derivatives);
+  const auto af = thesis_tables::airframe(thesis_tables::kMach09Derivatives);
   const auto de = superblock::lti::differenceEquation(af.A, af.B, af.C, 0.01);
   for (int N : {4, 3, 2}) {
     AdaptiveLoop loop;
@@ -123,7 +123,7 @@ TEST(Identifier, FullModeParameterVectorAndHealth) {
         const VectorXd& th = id.estimator().theta();
         for (int j = 1; j <= N; ++j) {
           for (int k = 0; k < 4; ++k) {
-            const double b = j == 1 ? adaptive_test::kMach09B1[k] : de.B[j - 1](k / 2, k % 2);
+            const double b = j == 1 ? thesis_tables::kMach09B1[k] : de.B[j - 1](k / 2, k % 2);
             EXPECT_NEAR(th((j - 1) * 4 + k) / 100.0, b, 1e-15 + 1e-12 * std::abs(b));
           }
           EXPECT_NEAR(th(4 * N + j - 1) / 100.0, de.A[j - 1](0, 0), 1e-12);
@@ -144,10 +144,10 @@ TEST(Identifier, StepDoesNotAllocateEvenWhenThePlantChanges) {
   for (EstimationMode mode : {EstimationMode::B1, EstimationMode::Full}) {
   IdentifierConfig cfg;
   cfg.mode = mode;
-  const auto a9 = adaptive_test::airframe(adaptive_test::kMach09Derivatives);
-  const auto a3 = adaptive_test::airframe(adaptive_test::kMach03Derivatives);
+  const auto a9 = thesis_tables::airframe(thesis_tables::kMach09Derivatives);
+  const auto a3 = thesis_tables::airframe(thesis_tables::kMach03Derivatives);
   cfg.C = a9.C;
-  cfg.H0 = adaptive_test::b1Matrix(adaptive_test::kMach09B1);
+  cfg.H0 = thesis_tables::b1Matrix(thesis_tables::kMach09B1);
   cfg.switch_on = 0.05;
   StepResponseIdentifier id(4, cfg);
   VectorXd u_del = VectorXd::Random(10), y_del = VectorXd::Random(10), y = VectorXd::Random(2);
@@ -165,8 +165,8 @@ TEST(Identifier, StepDoesNotAllocateEvenWhenThePlantChanges) {
 
 TEST(Identifier, RejectsInconsistentConfiguration) {
   IdentifierConfig cfg;
-  cfg.C = adaptive_test::airframe(adaptive_test::kMach09Derivatives).C;
-  cfg.H0 = adaptive_test::b1Matrix(adaptive_test::kMach09B1);
+  cfg.C = thesis_tables::airframe(thesis_tables::kMach09Derivatives).C;
+  cfg.H0 = thesis_tables::b1Matrix(thesis_tables::kMach09B1);
   auto message = [&](const IdentifierConfig& c) -> std::string {
     try {
       StepResponseIdentifier id(4, c);

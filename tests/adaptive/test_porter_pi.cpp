@@ -23,7 +23,7 @@ PorterPIConfig table42() {
 
 TEST(PorterPI, GainsFromTheTableA2StepResponseMatrix) {
   // K1 = B1^{-1} Sigma with the 2x2 inverse written out, K2 = rho K1.
-  const Matrix2d H = adaptive_test::b1Matrix(adaptive_test::kMach09B1);
+  const Matrix2d H = thesis_tables::b1Matrix(thesis_tables::kMach09B1);
   const double det = H(0, 0) * H(1, 1) - H(0, 1) * H(1, 0);
   Matrix2d Hinv;
   Hinv << H(1, 1) / det, -H(0, 1) / det, -H(1, 0) / det, H(0, 0) / det;
@@ -36,7 +36,7 @@ TEST(PorterPI, GainsFromTheTableA2StepResponseMatrix) {
 }
 
 TEST(PorterPI, ControlLawAndIntegrator) {
-  const Matrix2d H = adaptive_test::b1Matrix(adaptive_test::kMach09B1);
+  const Matrix2d H = thesis_tables::b1Matrix(thesis_tables::kMach09B1);
   PorterPI pi(table42(), H);
   const Vector2d big(1e9, 1e9), small(-1e9, -1e9);
   Vector2d Z = Vector2d::Zero(), u;
@@ -52,7 +52,7 @@ TEST(PorterPI, ControlLawAndIntegrator) {
 }
 
 TEST(PorterPI, IntlimStopsTheIntegratorExactlyWhileAtALimit) {
-  const Matrix2d H = adaptive_test::b1Matrix(adaptive_test::kMach09B1);
+  const Matrix2d H = thesis_tables::b1Matrix(thesis_tables::kMach09B1);
   PorterPI pi(table42(), H);
   const Vector2d upper(25.0, 20.0), lower(-25.0, -23.0);
   Vector2d u;
@@ -78,8 +78,8 @@ TEST(PorterPI, IntlimStopsTheIntegratorExactlyWhileAtALimit) {
 }
 
 TEST(PorterPI, SingularStepResponseIsRejectedAndGainsHeld) {
-  const Matrix2d H9 = adaptive_test::b1Matrix(adaptive_test::kMach09B1);
-  const Matrix2d H3 = adaptive_test::b1Matrix(adaptive_test::kMach03B1);
+  const Matrix2d H9 = thesis_tables::b1Matrix(thesis_tables::kMach09B1);
+  const Matrix2d H3 = thesis_tables::b1Matrix(thesis_tables::kMach03B1);
   PorterPI pi(table42(), H9);
   const Matrix2d K1 = pi.K1();
   Matrix2d singular;
@@ -102,8 +102,8 @@ TEST(PorterPI, SingularStepResponseIsRejectedAndGainsHeld) {
 }
 
 TEST(PorterPI, StepLoopDoesNotAllocate) {
-  PorterPI pi(table42(), adaptive_test::b1Matrix(adaptive_test::kMach09B1));
-  Eigen::MatrixXd H = adaptive_test::b1Matrix(adaptive_test::kMach03B1);
+  PorterPI pi(table42(), thesis_tables::b1Matrix(thesis_tables::kMach09B1));
+  Eigen::MatrixXd H = thesis_tables::b1Matrix(thesis_tables::kMach03B1);
   Eigen::VectorXd e = Eigen::VectorXd::Constant(2, 0.1), u(2), up = Eigen::VectorXd::Constant(2, 20),
                   lo = Eigen::VectorXd::Constant(2, -20);
   testsupport::CountAllocations count;

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "aero_fixture.hpp"
+#include "thesis_tables.hpp"
 #include "superblock/error.hpp"
 #include "superblock/lti.hpp"
 
@@ -18,32 +19,8 @@ using Eigen::MatrixXd;
 using nlohmann::json;
 namespace lti = superblock::lti;
 
-// A printed coefficient: the tolerance is one unit of its last printed digit, or the eighth
-// significant digit that the 1987 MATRIX_x output carries (a few Mach 0.9 B entries need it).
-double tol(const std::string& s) {
-  const auto dot = s.find('.');
-  const int decimals = dot == std::string::npos ? 0 : int(s.size() - dot - 1);
-  return std::pow(10.0, -decimals) + 5e-8 * std::abs(std::stod(s));
-}
-
-struct Printed {
-  const char* a[4];
-  const char* b[4][4];  // B_i row-major
-};
-
-// Table A-2 (Mach 0.9) and Table A-3 (Mach 0.3), difference equation model parameters.
-const Printed kTables[2] = {
-    {{"-3.9697145", "5.90880295", "-3.90846236", ".9693739519"},
-     {{".00206579", ".00365134", "-.3178785", "-.0992575"},
-      {"-.0062434", "-.0109394", ".94689976", ".29550238"},
-      {".00622259", ".01090232", "-.9401651", "-.2932328"},
-      {"-.002045", "-.0036142", ".31114387", ".09698786"}}},
-    {{"-3.99131", "5.97377273", "-3.9736152", ".991152575"},
-     {{".000768645", ".00068963", "-.03246486", ".00324069"},
-      {"-.00230457", "-.0020662", ".097218426", "-.0097182"},
-      {".002301487", ".0020636", "-.09704231", ".0097143"},
-      {"-.00076556", "-.0006870", ".032288744", "-.0032368"}}},
-};
+using thesis_tables::kDifferenceTables;
+using thesis_tables::printed;
 
 json schedulerDiagram(const std::string& quantity, int condition) {
   return {{"format", "superblock/1"},
@@ -86,13 +63,13 @@ TEST_P(Tables, DifferenceEquationMatchesPrintedCoefficients) {
   EXPECT_EQ(A.row(0), (Eigen::RowVector4d() << 0, 0, 0, 1).finished());
   EXPECT_EQ(B.row(0).norm(), 0.0);
   const lti::DifferenceEquation de = lti::differenceEquation(A, B, C(), 0.01);
-  const Printed& p = kTables[k];
+  const thesis_tables::DifferenceTable& p = kDifferenceTables[k];
   for (int i = 0; i < 4; ++i) {
-    EXPECT_NEAR(de.A[i](0, 0), std::stod(p.a[i]), tol(p.a[i])) << "A" << i + 1;
-    EXPECT_NEAR(de.A[i](1, 1), std::stod(p.a[i]), tol(p.a[i])) << "A" << i + 1;
+    EXPECT_NEAR(de.A[i](0, 0), printed(p.a[i]).value, printed(p.a[i]).tol) << "A" << i + 1;
+    EXPECT_NEAR(de.A[i](1, 1), printed(p.a[i]).value, printed(p.a[i]).tol) << "A" << i + 1;
     EXPECT_EQ(de.A[i](0, 1), 0.0);
     for (int e = 0; e < 4; ++e)
-      EXPECT_NEAR(de.B[i](e / 2, e % 2), std::stod(p.b[i][e]), tol(p.b[i][e]))
+      EXPECT_NEAR(de.B[i](e / 2, e % 2), printed(p.b[i][e]).value, printed(p.b[i][e]).tol)
           << "B" << i + 1 << " element " << e;
   }
 }
@@ -101,7 +78,8 @@ TEST_P(Tables, QuantityHIsB1) {
   const int k = GetParam();
   const Eigen::VectorXd H = scheduled("H", k, 4);
   for (int e = 0; e < 4; ++e)
-    EXPECT_NEAR(H(e), std::stod(kTables[k].b[0][e]), tol(kTables[k].b[0][e])) << "h" << e;
+    EXPECT_NEAR(H(e), printed(kDifferenceTables[k].b[0][e]).value, printed(kDifferenceTables[k].b[0][e]).tol)
+        << "h" << e;
 }
 
 INSTANTIATE_TEST_SUITE_P(MachNineAndThree, Tables, ::testing::Values(0, 1));

@@ -11,51 +11,16 @@
 #include <sstream>
 
 #include "analysis_fixture.hpp"
+#include "thesis_tables.hpp"
 
 namespace {
 
 using analysis_test::airframe;
 
-// A value as printed, and how closely it can be compared. The tables come from the thesis'
-// single-precision computation (about 7 significant digits) and their last digit is sometimes
-// rounded, sometimes cut off: the tolerance is one unit in the last printed digit, taken no finer
-// than the 7th significant digit. (Against our double-precision ZOH model most entries agree to
-// half a unit; B2(2,1) of Table A-2, .94689976, is 1.9 units off in its 8th digit.)
-struct Printed {
-  double value;
-  double tol;
-};
-Printed printed(const std::string& text) {
-  const double v = std::stod(text);
-  const auto dot = text.find('.');
-  const int decimals = dot == std::string::npos ? 0 : static_cast<int>(text.size() - dot - 1);
-  const int exponent = static_cast<int>(std::floor(std::log10(std::abs(v))));  // of the 1st digit
-  const int seventh = 6 - exponent;  // decimal place of the 7th significant digit
-  return {v, std::pow(10.0, -std::min(decimals, seventh))};
-}
-
-struct Table {
-  const char* name;
-  int condition;
-  const char* a[4];      // A_i = a_i I
-  const char* b[4][4];   // B_i row-major (b11, b12, b21, b22)
-};
-
-// Tables, "Difference Equation Model Parameters", exactly as printed (T = 0.01 s).
-const Table kTables[] = {
-    {"Table A-2 (Mach 0.9)", 0,
-     {"-3.9697145", "5.90880295", "-3.90846236", ".9693739519"},
-     {{".00206579", ".00365134", "-.3178785", "-.0992575"},
-      {"-.0062434", "-.0109394", ".94689976", ".29550238"},
-      {".00622259", ".01090232", "-.9401651", "-.2932328"},
-      {"-.002045", "-.0036142", ".31114387", ".09698786"}}},
-    {"Table A-3 (Mach 0.3)", 1,
-     {"-3.99131", "5.97377273", "-3.9736152", ".991152575"},
-     {{".000768645", ".00068963", "-.03246486", ".00324069"},
-      {"-.00230457", "-.0020662", ".097218426", "-.0097182"},
-      {".002301487", ".0020636", "-.09704231", ".0097143"},
-      {"-.00076556", "-.0006870", ".032288744", "-.0032368"}}},
-};
+using thesis_tables::printed;
+using thesis_tables::Printed;
+using Table = thesis_tables::DifferenceTable;
+using thesis_tables::kDifferenceTables;
 
 void PrintTo(const Table& t, std::ostream* os) { *os << t.name; }
 
@@ -113,7 +78,7 @@ TEST_P(AppendixATables, DesignChecksOfSection431) {
   EXPECT_LT(best, 1e-8 * std::max(1.0, std::abs(other))) << t.name << " zero " << other;
 }
 
-INSTANTIATE_TEST_SUITE_P(Thesis, AppendixATables, ::testing::ValuesIn(kTables),
+INSTANTIATE_TEST_SUITE_P(Thesis, AppendixATables, ::testing::ValuesIn(kDifferenceTables),
                          [](const auto& info) { return info.param.condition == 0 ? "Mach09" : "Mach03"; });
 
 TEST(Analyze, Mach09IsOpenLoopUnstableWithARealRootNearPoint9) {

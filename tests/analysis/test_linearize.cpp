@@ -3,6 +3,8 @@
 // give the closed-loop matrix computed by hand from c2d, including a faster discrete rate.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "analysis_fixture.hpp"
 #include "superblock/lti.hpp"
 
@@ -216,6 +218,52 @@ TEST(Linearize, SampledDataFrameIsTheLargestPeriod) {
   LinearizeOptions o;
   o.at = 0.3;
   expectHandComputedLoop(linearize(l, o));
+}
+
+TEST(Linearize, PorterPiIntegralIsAStateOfTheThesisLoop) {
+  // appendix_d_root_locus.json: the Mach 0.9 airframe under PorterPI (CTRL, 2-46..2-48). By hand,
+  // with z = [x; Z]: x+ = (Phi - Psi K1 C) x + Psi K2 Z + Psi K1 r, Z+ = -T C x + Z + T r,
+  // K1 = H^-1 Sigma, K2 = rho K1, H = C Psi; the law's Z must appear as the state ctrl.xd.
+  superblock::analysis::LinearModel plant;
+  const auto p = analysis_test::airframe(0, 0.01, &plant);
+  const double T = 0.01, rho = 0.8;
+  const Eigen::Matrix2d Sigma = Eigen::Vector2d(0.3, 0.7).asDiagonal();
+  const Eigen::MatrixXd K1 = p.H.inverse() * Sigma, K2 = rho * K1;
+  const Eigen::MatrixXd& Phi = p.discretised.Phi;
+  const Eigen::MatrixXd& Psi = p.discretised.Psi;
+  const Eigen::MatrixXd& C = plant.C;
+  Eigen::MatrixXd M(6, 6), Bcl(6, 2);
+  M << Phi - Psi * K1 * C, Psi * K2, -T * C, Eigen::MatrixXd::Identity(2, 2);
+  Bcl << Psi * K1, T * Eigen::MatrixXd::Identity(2, 2);
+
+  auto l = analysis_test::loadFile(analysis_test::thesisFile("appendix_d_root_locus.json"));
+  const auto lm = linearize(l);
+  ASSERT_TRUE(lm.discrete);
+  ASSERT_EQ(lm.states.size(), 6u);
+  EXPECT_EQ(lm.states[4], "ctrl.xd[0]");
+  EXPECT_TRUE(lm.frozen.empty());
+  // The frame map is RK4 at h = T/20 against the exact ZOH model: agreement to ~1e-10 of |M|.
+  expectNear(lm.A, M, 1e-8, "closed-loop A");
+  expectNear(lm.B, Bcl, 1e-8, "closed-loop B");
+}
+
+TEST(Linearize, EstimatorMemoryIsHeldFrozenAndNamed) {
+  // The adaptive closed loop of Figure 4-10: ADAPT's covariance, theta and fault detector, and
+  // P-INDX's running integrals are not engine states. The map is the frozen-parameter one, and
+  // the result says which blocks were frozen instead of silently leaving them out.
+  auto l = analysis_test::loadFile(analysis_test::thesisFile("closed_loop.json"));
+  const auto lm = linearize(l);
+  ASSERT_TRUE(lm.discrete);
+  const auto has = [&](const std::string& prefix) {
+    return std::any_of(lm.frozen.begin(), lm.frozen.end(),
+                       [&](const std::string& f) { return f.rfind(prefix, 0) == 0; });
+  };
+  EXPECT_TRUE(has("adapt2/")) << "ADAPT's Hagglund block";
+  EXPECT_TRUE(has("pindx/")) << "P-INDX";
+  EXPECT_EQ(lm.frozen.size(), 2u);
+  // CTRL's integral is a state of the map (INTLIM inactive at t = 0), so the fixed-gain frame has
+  // its two integrator roots: nothing is silently missing.
+  EXPECT_TRUE(std::find(lm.states.begin(), lm.states.end(), "ctrl/law.xd[0]") != lm.states.end());
 }
 
 TEST(Linearize, RatesWithoutACommonFrameAreAnError) {

@@ -10,6 +10,8 @@
 // One block (--block): the continuous model of that block or superblock alone, from its input ports
 // to its output ports, about the operating point it sees in the diagram: its states and inputs are
 // perturbed in place, only its own blocks run, every other signal keeps its value.
+// Blocks with memory outside their declared states (an estimator) are held frozen and listed in
+// LinearModel::frozen, so an adaptive loop gives its frozen-parameter roots, never silently.
 #pragma once
 
 #include <complex>
@@ -29,6 +31,9 @@ struct LinearModel {
   double period = 0.0;     // the frame (s) when discrete
   double at = 0.0;         // operating time (s)
   std::vector<std::string> states, inputs, outputs;  // one label per element
+  // Blocks evaluated whose internal memory (superblock::InternalState) was held at its value at `at`:
+  // the model is the frozen-parameter linearization with respect to them.
+  std::vector<std::string> frozen;
 };
 
 struct LinearizeOptions {

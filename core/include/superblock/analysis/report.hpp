@@ -26,6 +26,8 @@ std::string formatMatrix(const std::string& name, const Eigen::MatrixXd& M,
                          const std::vector<std::string>& col_labels = {});
 std::string formatRoots(const std::string& title, const std::vector<std::complex<double>>& v);
 std::string formatText(const LinearModel& lm);
+// "held frozen (...): path path\n\n", or "" when nothing was frozen.
+std::string formatFrozen(const std::vector<std::string>& frozen);
 std::string formatText(const PlantProperties& p);
 
 }  // namespace superblock::analysis

@@ -38,6 +38,9 @@ class PorterPI {
   bool update(const Eigen::Ref<const Eigen::VectorXd>& e, const Eigen::Ref<const Eigen::VectorXd>& u,
               const Eigen::Ref<const Eigen::VectorXd>& upper, const Eigen::Ref<const Eigen::VectorXd>& lower);
 
+  // Restore the error integral Z (a host that owns the state storage, or a linearizer perturbing it).
+  void setIntegral(const Eigen::Ref<const Eigen::VectorXd>& Z) { Z_ = Z; }
+
   int outputs() const { return m_; }
   const Eigen::MatrixXd& K1() const { return K1_; }
   const Eigen::MatrixXd& K2() const { return K2_; }
