@@ -11,8 +11,8 @@
 //                           Constant: once at t=0
 //        update(ctx)        after all outputs of the step are computed:
 //                           Discrete: at hits; Continuous: at every major step (major-step memory)
-//      and between major steps, for Continuous blocks, at every solver stage:
-//        output(ctx)        with ctx.major == false
+//      and between major steps, at every solver stage, for the Continuous blocks that feed a state
+//        output(ctx)        derivative (directly or not), with ctx.major == false
 //        derivatives(ctx)   writes dx() from x() and the inputs
 //   6. finish(ctx)          once after the last step, also when the run failed
 //   7. metrics()            end-of-run numbers for run.json
