@@ -20,7 +20,9 @@ thread_local std::size_t g_count = 0;
 }  // namespace
 
 #ifdef SUPERBLOCK_ALLOC_COUNTER_ASAN
-#include <sanitizer/allocator_interface.h>
+// From <sanitizer/allocator_interface.h> (shipped with clang, not with Debian's gcc).
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*, std::size_t),
+                                                         void (*free_hook)(const volatile void*));
 
 namespace {
 void onMalloc(const volatile void*, std::size_t) {
