@@ -47,8 +47,8 @@ for t in "${targets[@]}"; do
     -artifact_prefix="$findings/" -timeout=10 -rss_limit_mb=2048 -max_len=65536 >"$log" 2>&1
   rc=$?
   set -e
-  execs=$(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" | awk '{print $2}' | tail -1)
-  rate=$(grep -o 'stat::average_exec_per_sec: [0-9]*' "$log" | awk '{print $2}' | tail -1)
+  execs=$(grep -oE 'stat::number_of_executed_units: *[0-9]+' "$log" | awk '{print $2}' | tail -1)
+  rate=$(grep -oE 'stat::average_exec_per_sec: *[0-9]+' "$log" | awk '{print $2}' | tail -1)
   found=$(find "$findings" -type f \( -name 'crash-*' -o -name 'leak-*' -o -name 'timeout-*' -o -name 'oom-*' \) | wc -l)
   line="$t: ${execs:-?} executions, ${rate:-?} exec/s, $found finding(s), corpus $(ls "$corpus" | wc -l), exit $rc"
   echo "$line"
