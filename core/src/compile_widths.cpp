@@ -1,6 +1,9 @@
-// Width inference: Block::inferWidths of every block, equality across every connection and every
-// Inport/Outport alias, repeated until nothing changes; then every executing port must be known.
+// Width inference: Block::inferWidths of every block (a worklist across connections), equality
+// across every connection and every Inport/Outport alias, repeated until nothing changes; then
+// every executing port must be known.
 #include "compile_internal.hpp"
+
+#include <deque>
 
 namespace superblock {
 
@@ -20,13 +23,33 @@ void Compiler::inferWidths() {
     return s;
   };
 
+  // Consumers of each output slot, so that a width found by a block reaches its neighbours at
+  // once: a worklist instead of one hop per round keeps long chains linear (10,000 blocks).
+  std::vector<std::vector<int>> consumers(out_slots_.size());
+  for (std::size_t i = 0; i < in_slots_.size(); ++i)
+    if (in_slots_[i].driver >= 0) consumers[in_slots_[i].driver].push_back(static_cast<int>(i));
+  std::vector<char> queued(nodes_.size(), 0);
+  std::deque<int> work;
+  auto enqueue = [&](int node) {
+    if (node < 0 || !nodes_[node].block || queued[node]) return;
+    queued[node] = 1;
+    work.push_back(node);
+  };
+
   for (int round = 0;; ++round) {
     if (round > 100000)
       throw Error(ErrorCode::Internal, {}, "width inference does not settle");
     bool changed = false;
+    // Round 0 only collects what every block declares, so that a conflict between two declared
+    // widths is reported on the connection, naming both ends; later rounds propagate.
+    const bool propagate = round > 0;
 
-    for (Node& n : nodes_) {
-      if (!n.block) continue;
+    for (std::size_t i = 0; i < nodes_.size(); ++i) enqueue(static_cast<int>(i));
+    while (!work.empty()) {
+      const int idx = work.front();
+      work.pop_front();
+      queued[idx] = 0;
+      Node& n = nodes_[idx];
       in.resize(n.numIn());
       out.resize(n.numOut());
       for (int p = 0; p < n.numIn(); ++p) in[p] = in_slots_[n.in_base + p].width;
@@ -47,7 +70,8 @@ void Compiler::inferWidths() {
                         registry_.pluginOf(n.src->type) + "') failed to infer widths: " + e.what());
       }
       for (int p = 0; p < n.numIn(); ++p) {
-        int& s = in_slots_[n.in_base + p].width;
+        InSlot& slot = in_slots_[n.in_base + p];
+        int& s = slot.width;
         if (s != in[p]) {
           if (s >= 0 || in[p] < 0)
             throw Error(ErrorCode::Plugin, n.where,
@@ -55,6 +79,12 @@ void Compiler::inferWidths() {
                             n.in_names[p] + "'");
           s = in[p];
           changed = true;
+          // Backwards to the driver (a mismatch is reported by the connection pass below).
+          if (propagate && slot.driver >= 0 && out_slots_[slot.driver].width < 0) {
+            out_slots_[slot.driver].width = s;
+            enqueue(out_slots_[slot.driver].node);
+            for (int c : consumers[slot.driver]) enqueue(in_slots_[c].node);
+          }
         }
       }
       for (int p = 0; p < n.numOut(); ++p) {
@@ -66,6 +96,12 @@ void Compiler::inferWidths() {
                             n.out_names[p] + "'");
           s = out[p];
           changed = true;
+          if (propagate)
+            for (int c : consumers[n.out_base + p])
+              if (in_slots_[c].width < 0) {
+                in_slots_[c].width = s;
+                enqueue(in_slots_[c].node);
+              }
         }
       }
     }

@@ -34,6 +34,10 @@ for f in sorted(root.glob("diagrams/**/*.json")):
         failures.append(f"{rel}: " + "; ".join(f"/{'/'.join(map(str, e.absolute_path))}: {e.message[:200]}"
                                                for e in errors) if errors else f"{rel}: expected errors at {OUT_OF_TREE[rel]}")
 
+def reject_constant(name):
+    raise ValueError(f"{name} is not JSON")  # Python accepts NaN/Infinity; JSON does not
+
+
 invalid = 0
 corpus = root / "tests/data/invalid"
 for expect_file in sorted(corpus.glob("*.expect")):
@@ -46,7 +50,7 @@ for expect_file in sorted(corpus.glob("*.expect")):
         continue
     invalid += 1
     try:
-        doc = json.loads(cases[0].read_bytes())
+        doc = json.loads(cases[0].read_bytes(), parse_constant=reject_constant)
     except (ValueError, UnicodeDecodeError):
         continue  # not JSON at all: no schema accepts it
     if validator.is_valid(doc):

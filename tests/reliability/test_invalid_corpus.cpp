@@ -53,7 +53,7 @@ std::vector<fs::path> expectFiles() {
 // A JSON pointer, a block path, a line and column (syntax errors), or, for errors about the
 // document root (which has no pointer of its own), a missing top-level key or the root's type.
 bool isLocation(const std::string& s) {
-  for (const char* prefix : {"/", "block '", "line ", "missing \"", "a diagram must be"})
+  for (const char* prefix : {"/", "block '", "line ", "missing \"", "a diagram must be", "a sweep needs"})
     if (s.rfind(prefix, 0) == 0) return true;
   return false;
 }

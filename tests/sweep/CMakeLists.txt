@@ -1,5 +1,6 @@
 # Batch runs (issue 5): sweep files, cases and seeds, results.csv invariance under threads and MPI
-# ranks, resume, failed cases, MAT output, reports, the thesis studies in small, the invalid corpus.
+# ranks, resume, failed cases, MAT output, reports, the thesis studies in small. The sweep_* cases
+# of the invalid corpus run with the whole corpus (tests/reliability).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(sweep_test_matio REQUIRED IMPORTED_TARGET matio)
 find_program(SUPERBLOCK_MPIRUN NAMES mpirun mpiexec)
@@ -23,10 +24,7 @@ superblock_add_test(test_sweep_report
 superblock_add_test(test_sweep_studies
   SOURCES test_sweep_studies.cpp sweep_helpers.cpp ${_cli_helpers}
   PLUGINS superblock superblock_std superblock_aero superblock_adaptive PROPERTIES TIMEOUT 600)
-superblock_add_test(test_sweep_invalid
-  SOURCES test_sweep_invalid.cpp sweep_helpers.cpp ${_cli_helpers}
-  PLUGINS superblock superblock_std)
-foreach(t test_sweep_cli test_sweep_mat test_sweep_report test_sweep_studies test_sweep_invalid)
+foreach(t test_sweep_cli test_sweep_mat test_sweep_report test_sweep_studies)
   target_include_directories(${t} PRIVATE "${PROJECT_SOURCE_DIR}/tests/cli")
   target_compile_definitions(${t} PRIVATE ${_defs})
 endforeach()
