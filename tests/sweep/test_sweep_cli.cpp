@@ -218,7 +218,10 @@ TEST(SweepCli, RankCountDoesNotChangeTheResults) {
   // Root in CI containers: allow it, allow more ranks than cores, no shared-memory single copy.
   const std::string env =
       "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 "
-      "OMPI_MCA_btl_vader_single_copy_mechanism=none OMPI_MCA_btl=self,vader ";
+      "OMPI_MCA_btl_vader_single_copy_mechanism=none OMPI_MCA_btl=self,vader "
+      // Under the asan preset: OpenMPI's own initialisation leaks (libmpi, its MCA components),
+      // which LeakSanitizer would report at exit; the sweep's code is leak-checked on threads.
+      "ASAN_OPTIONS=\"${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0\" ";
   for (int ranks : {1, 2}) {
     const fs::path dir = scratchDir("sweep_mpi_" + std::to_string(ranks));
     const Outcome o = shell(env + mpirun + " --allow-run-as-root --oversubscribe -n " + std::to_string(ranks) +
