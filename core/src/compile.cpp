@@ -75,7 +75,7 @@ void Compiler::checkSimulation() {
   }
 }
 
-std::unique_ptr<Model> Compiler::run() {
+void Compiler::frontPasses() {
   checkSimulation();
   levels_.clear();
   nodes_.clear();
@@ -85,6 +85,10 @@ std::unique_ptr<Model> Compiler::run() {
   inferWidths();
   resolveAliases();
   resolveSampleTimes();
+}
+
+std::unique_ptr<Model> Compiler::run() {
+  frontPasses();
   sortBlocks();
   allocate();
   planLogs();

@@ -4,15 +4,7 @@
 namespace superblock {
 
 DiagramFacts Compiler::facts() {
-  checkSimulation();
-  levels_.clear();
-  nodes_.clear();
-  exec_.clear();
-  flatten(root_, -1, "");
-  wire();
-  inferWidths();
-  resolveAliases();
-  resolveSampleTimes();
+  frontPasses();
 
   DiagramFacts f;
   for (const Node& n : nodes_) {

@@ -90,6 +90,8 @@ class Compiler {
  private:
   // compile.cpp
   void checkSimulation();
+  // The passes run() and facts() share: flatten, wire, widths, aliases, sample times.
+  void frontPasses();
   // compile_flatten.cpp
   void flatten(const DiagramNode& d, int owner, const std::string& prefix);
   void createBlock(Node& n);

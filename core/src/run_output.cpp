@@ -13,6 +13,7 @@
 #include "superblock/signal_files.hpp"
 
 #include "csv_text.hpp"
+#include "plugins_json.hpp"
 
 namespace superblock {
 
@@ -133,10 +134,7 @@ void writeRun(const std::filesystem::path& dir, const DiagramNode& diagram, cons
   j["groups"] = result.groups;  // per column, its log entry's "group" (for reports)
   j["signals_file"] = signalFileName(format);
   j["wall_time_s"] = result.wall_time_s;
-  nlohmann::json plugins = nlohmann::json::array();
-  for (const PluginInfo& p : registry.plugins())
-    plugins.push_back({{"name", p.name}, {"version", p.version}, {"api", p.api}, {"file", p.file}});
-  j["plugins"] = std::move(plugins);
+  j["plugins"] = detail::pluginsJson(registry);
   j["engine_version"] = kEngineVersion;
   j["command_line"] = command_line;
   j["metrics"] = result.metrics;

@@ -6,6 +6,7 @@
 #include "superblock/engine.hpp"
 #include "superblock/registry.hpp"
 #include "superblock/sweep.hpp"
+#include "plugins_json.hpp"
 
 namespace superblock::sweep {
 
@@ -121,10 +122,7 @@ nlohmann::json manifest(const SweepSpec& spec, const Layout& layout, const Regis
   j["base_seed"] = spec.monte_carlo ? nlohmann::json(spec.base_seed) : nlohmann::json(nullptr);
   j["diagram_seed"] = layout.diagram_seed;
   j["columns"] = layout.header();
-  nlohmann::json plugins = nlohmann::json::array();
-  for (const PluginInfo& p : registry.plugins())
-    plugins.push_back({{"name", p.name}, {"version", p.version}, {"api", p.api}, {"file", p.file}});
-  j["plugins"] = std::move(plugins);
+  j["plugins"] = superblock::detail::pluginsJson(registry);
   j["engine_version"] = kEngineVersion;
   j["command_line"] = command_line;
   j["threads"] = threads;
