@@ -41,6 +41,12 @@ void loadAllPlugins(Registry& registry, const QCommandLineParser& parser) {
   loadPlugins(registry, pluginSearchPath(paths));
 }
 
+std::string diagramArgument(const QCommandLineParser& parser, const char* command) {
+  if (parser.positionalArguments().size() != 1)
+    throw Error(ErrorCode::Usage, {}, std::string(command) + " expects exactly one DIAGRAM argument");
+  return parser.positionalArguments().at(0).toStdString();
+}
+
 LoadOptions diagramOptions(const QCommandLineParser& parser) {
   LoadOptions options;
   for (const QString& s : parser.values("set")) {

@@ -32,6 +32,8 @@ bool parse(QCommandLineParser& parser, const QStringList& args, int& exit_code);
 void loadAllPlugins(Registry& registry, const QCommandLineParser& parser);
 // LoadOptions from --set, --t-final and --seed. Throws Error(Usage) on malformed values.
 LoadOptions diagramOptions(const QCommandLineParser& parser);
+// The one positional DIAGRAM argument of `command`; Error(Usage) unless there is exactly one.
+std::string diagramArgument(const QCommandLineParser& parser, const char* command);
 
 // Runs `body`, turning superblock::Error and other exceptions into a message on stderr and an exit
 // code (Error::exitCode(), or 1 for an unexpected exception).

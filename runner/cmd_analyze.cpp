@@ -28,9 +28,7 @@ int analyzeCommand(const QStringList& args) {
   if (!parse(parser, args, code)) return code;
 
   return guarded([&]() -> int {
-    if (parser.positionalArguments().size() != 1)
-      throw Error(ErrorCode::Usage, {}, "analyze expects exactly one DIAGRAM argument");
-    const std::string file = parser.positionalArguments().at(0).toStdString();
+    const std::string file = diagramArgument(parser, "analyze");
     const analysis::LinearizeOptions opt = linearizeOptions(parser);
     if (opt.block.empty()) throw Error(ErrorCode::Usage, {}, "analyze needs --block PATH");
     double T = 0.01;

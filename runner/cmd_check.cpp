@@ -18,9 +18,7 @@ int checkCommand(const QStringList& args) {
   if (!parse(parser, args, code)) return code;
 
   return guarded([&]() -> int {
-    if (parser.positionalArguments().size() != 1)
-      throw Error(ErrorCode::Usage, {}, "check expects exactly one DIAGRAM argument");
-    const std::string file = parser.positionalArguments().at(0).toStdString();
+    const std::string file = diagramArgument(parser, "check");
     Registry registry;
     loadAllPlugins(registry, parser);
     const DiagramNode diagram = loadDiagram(file, registry, diagramOptions(parser));

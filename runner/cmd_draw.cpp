@@ -41,9 +41,7 @@ int drawCommand(const QStringList& args) {
   if (!parse(parser, args, code)) return code;
 
   return guarded([&]() -> int {
-    if (parser.positionalArguments().size() != 1)
-      throw Error(ErrorCode::Usage, {}, "draw expects exactly one DIAGRAM argument");
-    const std::string file = parser.positionalArguments().at(0).toStdString();
+    const std::string file = diagramArgument(parser, "draw");
     DrawOptions options;
     if (parser.isSet("depth")) {
       bool ok = false;

@@ -94,9 +94,7 @@ int linearizeCommand(const QStringList& args) {
   if (!parse(parser, args, code)) return code;
 
   return guarded([&]() -> int {
-    if (parser.positionalArguments().size() != 1)
-      throw Error(ErrorCode::Usage, {}, "linearize expects exactly one DIAGRAM argument");
-    const std::string file = parser.positionalArguments().at(0).toStdString();
+    const std::string file = diagramArgument(parser, "linearize");
     const analysis::LinearizeOptions opt = linearizeOptions(parser);
     const bool json = parser.isSet("json");
     std::vector<Sweep> sweeps;

@@ -22,9 +22,7 @@ int runCommand(const QStringList& args) {
   if (!parse(parser, args, code)) return code;
 
   return guarded([&]() -> int {
-    if (parser.positionalArguments().size() != 1)
-      throw Error(ErrorCode::Usage, {}, "run expects exactly one DIAGRAM argument");
-    const std::filesystem::path file = parser.positionalArguments().at(0).toStdString();
+    const std::filesystem::path file = diagramArgument(parser, "run");
     const std::filesystem::path out =
         parser.isSet("out") ? std::filesystem::path(parser.value("out").toStdString())
                             : std::filesystem::path("out") / file.stem();
