@@ -10,6 +10,7 @@ target_link_libraries(superblock_bench_fused PUBLIC superblock_adaptive_kernels 
 # Plugin loading, diagram paths and the generated chains.
 add_library(superblock_bench_support STATIC support/bench_support.cpp)
 target_include_directories(superblock_bench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_include_directories(superblock_bench_support PRIVATE "${PROJECT_SOURCE_DIR}/tests/support")  # build_registry.hpp
 target_link_libraries(superblock_bench_support PUBLIC superblock_core)
 target_compile_definitions(superblock_bench_support PRIVATE
   SUPERBLOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

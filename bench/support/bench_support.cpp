@@ -2,20 +2,12 @@
 
 #include <fstream>
 
+#include "build_registry.hpp"
 #include "superblock/plugin_loader.hpp"
 
 namespace superblock_bench {
 
-const superblock::Registry& registry() {
-  static superblock::Registry* r = [] {
-    auto* reg = new superblock::Registry();
-    const std::filesystem::path dir = SUPERBLOCK_PLUGIN_DIR;
-    for (const char* p : {"libsuperblock_std.so", "libsuperblock_aero.so", "libsuperblock_adaptive.so"})
-      superblock::loadPlugin(*reg, dir / p);
-    return reg;
-  }();
-  return *r;
-}
+const superblock::Registry& registry() { return testsupport::buildRegistry(); }
 
 std::filesystem::path sourceDir() { return SUPERBLOCK_SOURCE_DIR; }
 std::filesystem::path thesisDir() { return sourceDir() / "diagrams" / "thesis"; }

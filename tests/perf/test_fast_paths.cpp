@@ -12,22 +12,13 @@
 #include "superblock/diagram.hpp"
 #include "superblock/engine.hpp"
 #include "superblock/model.hpp"
-#include "superblock/plugin_loader.hpp"
+#include "build_registry.hpp"
 #include "superblock/registry.hpp"
 #include "simulate_internal.hpp"  // core/src: the stage-pruning switch
 
 namespace {
 
-const superblock::Registry& registry() {
-  static superblock::Registry* r = [] {
-    auto* reg = new superblock::Registry();
-    const std::filesystem::path dir = SUPERBLOCK_PLUGIN_DIR;
-    for (const char* p : {"libsuperblock_std.so", "libsuperblock_aero.so", "libsuperblock_adaptive.so"})
-      superblock::loadPlugin(*reg, dir / p);
-    return reg;
-  }();
-  return *r;
-}
+const superblock::Registry& registry() { return testsupport::buildRegistry(); }
 
 std::filesystem::path thesis() { return std::filesystem::path(SUPERBLOCK_SOURCE_DIR) / "diagrams" / "thesis"; }
 
