@@ -7,7 +7,7 @@
 namespace superblock::stdblocks {
 namespace {
 
-class Demux final : public Block {
+class Demux final : public Block, public NoUpdate {
  public:
   explicit Demux(const Params& p) : widths_(readWidths(p)), where_(p.blockLocation()) {
     int n_unknown = 0;
@@ -39,6 +39,15 @@ class Demux final : public Block {
                                std::to_string(total) + " elements, leaving none for 'y" + std::to_string(unknown + 1) + "'");
       w.setOut(unknown, w.in(0) - total);
     }
+  }
+
+  // y_k is u[w_1 + .. + w_(k-1), + w_k): the engine makes every output a view of u and never
+  // calls output() (StepHints); output() remains the reference for a plan without views.
+  bool outputIsSlice(int output, int& input, int& offset) const override {
+    input = 0;
+    offset = 0;
+    for (int k = 0; k < output; ++k) offset += outputWidth(k);
+    return true;
   }
 
   void output(const StepContext&) override {

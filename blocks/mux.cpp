@@ -7,7 +7,7 @@
 namespace superblock::stdblocks {
 namespace {
 
-class Mux final : public Block {
+class Mux final : public Block, public NoUpdate {
  public:
   explicit Mux(const Params& p) : widths_(readWidths(p)), where_(p.blockLocation()) {
     for (std::size_t k = 0; k < widths_.size(); ++k) addInput("u" + std::to_string(k + 1));
@@ -36,6 +36,15 @@ class Mux final : public Block {
                                std::to_string(total) + " elements, leaving none for 'u" + std::to_string(unknown + 1) + "'");
       w.setIn(unknown, w.out(0) - total);
     }
+  }
+
+  // u_k is y[w_1 + .. + w_(k-1), + w_k): the engine lets the producers write into y directly when
+  // it can (StepHints) and then never calls output().
+  bool inputIsSlice(int input, int& output, int& offset) const override {
+    output = 0;
+    offset = 0;
+    for (int k = 0; k < input; ++k) offset += inputWidth(k);
+    return true;
   }
 
   void output(const StepContext&) override {

@@ -5,7 +5,7 @@
 namespace superblock::stdblocks {
 namespace {
 
-class Product final : public Block {
+class Product final : public Block, public NoUpdate {
  public:
   explicit Product(const Params& p) : where_(p.blockLocation()) {
     const std::string& ops = p.string("ops");

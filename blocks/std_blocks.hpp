@@ -2,8 +2,15 @@
 #pragma once
 
 #include "superblock/registry.hpp"
+#include "superblock/step_hints.hpp"
 
 namespace superblock::stdblocks {
+
+// The standard blocks whose update() does nothing say so, and the engine leaves them out of the
+// update pass: class Gain final : public Block, public NoUpdate.
+struct NoUpdate : StepHints {
+  bool needsUpdate() const override { return false; }
+};
 
 void registerConstant(Registry& registry);
 void registerStep(Registry& registry);

@@ -5,7 +5,7 @@
 namespace superblock::stdblocks {
 namespace {
 
-class Terminator final : public Block {
+class Terminator final : public Block, public NoUpdate {
  public:
   explicit Terminator(const Params&) { addInput("u"); }
   bool feedthrough(int, int) const override { return false; }

@@ -5,7 +5,7 @@
 namespace superblock::stdblocks {
 namespace {
 
-class ZeroOrderHold final : public Block {
+class ZeroOrderHold final : public Block, public NoUpdate {
  public:
   explicit ZeroOrderHold(const Params& p) : where_(p.blockLocation()) {
     addInput("u");

@@ -1,5 +1,6 @@
 #include "superblock/block.hpp"
 #include "superblock/internal_state.hpp"
+#include "superblock/step_hints.hpp"
 
 namespace superblock {
 
@@ -68,4 +69,5 @@ void Block::bindStates(double* x, double* dx, double* xd) {
 
 namespace superblock {
 InternalState::~InternalState() = default;
+StepHints::~StepHints() = default;
 }  // namespace superblock

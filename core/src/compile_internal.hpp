@@ -19,6 +19,8 @@
 
 namespace superblock {
 
+class StepHints;
+
 enum class NodeRole {
   Block,         // an ordinary block: executes
   SuperBlock,    // structural, flattened away
@@ -112,6 +114,10 @@ class Compiler {
   std::vector<std::vector<int>> algebraicLoops() const;
   // compile_plan.cpp
   void allocate();
+  // StepHints views: (input, offset) of every output in `slices`; false if some output is computed.
+  bool viewSlices(const Node& n, const StepHints& hints, std::vector<std::pair<int, int>>& slices) const;
+  // StepHints concatenations: (output, offset) of every input in `parts`; empty if some input is not.
+  void concatParts(const Node& n, const StepHints& hints, std::vector<std::pair<int, int>>& parts) const;
   // compile_logs.cpp
   void planLogs();
 

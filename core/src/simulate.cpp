@@ -36,14 +36,17 @@ Error blockFailure(const Model& m, int block, double t, const std::exception& e)
 // The first non-finite signal element, as an Error naming its block and port; nullopt if none.
 std::optional<Error> checkFinite(const Model& m, double t) {
   const std::vector<double>& s = m.signalBuffer();
-  // Fast path, every major step: one vectorised pass (Eigen); the element is located only on failure.
-  if (Eigen::Map<const Eigen::ArrayXd>(s.data(), static_cast<Eigen::Index>(s.size())).allFinite())
-    return std::nullopt;
+  // Fast path, every major step: x * 0 is 0 for every finite x and NaN for Inf and NaN, so one
+  // vectorised sum (Eigen's redux; allFinite() is not vectorised) tells whether all are finite. The
+  // element is located only on failure.
+  const Eigen::Map<const Eigen::ArrayXd> all(s.data(), static_cast<Eigen::Index>(s.size()));
+  if ((all * 0.0).sum() == 0.0) return std::nullopt;
   std::size_t bad = 0;
   for (; bad < s.size(); ++bad)
     if (!std::isfinite(s[bad])) break;
   if (bad == s.size()) return std::nullopt;
   for (const ModelSignal& sig : m.signalList()) {
+    if (sig.view) continue;  // name the block that computed it
     if (bad < sig.offset || bad >= sig.offset + static_cast<std::size_t>(sig.width)) continue;
     const ModelBlock& b = m.blocks()[sig.block];
     const std::string port = b.block->outputs()[sig.port].name;

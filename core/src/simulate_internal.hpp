@@ -38,11 +38,18 @@ class Integrator {
 // Model::outputs() + Model::derivatives(). Model::outputs() itself is unchanged (linearisation
 // reads root outports at stages).
 // The pruned list, in order: the blocks with states, and every Continuous block feeding any input
-// of one already in the list (all inputs, conservatively: derivatives() may read any of them).
+// of one already in the list (all inputs, conservatively: derivatives() may read any of them),
+// except views (never called) and blocks whose output is held between major steps (StepHints),
+// whose inputs are then not followed either.
 std::vector<int> stageBlocks(const Model& model);
 // On by default; off evaluates every Continuous block at every stage (the reference, for tests).
 void setStagePruning(bool on);
 bool stagePruning();
+
+// StepHints (step_hints.hpp): views, skipped updates, outputs held at stages. Read by compile();
+// on by default; off compiles the plan that calls every block (the reference, for tests).
+void setStepHints(bool on);
+bool stepHints();
 
 // rk4 (runge_kutta4), euler, or dopri5 (controlled runge_kutta_dopri5 with the model's rtol and
 // atol, landing exactly on every major step). The solver name was checked by compile().

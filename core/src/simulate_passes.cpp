@@ -41,33 +41,31 @@ void Model::initialize() {
 
 void Model::outputs(const StepContext& ctx) {
   if (ctx.major) {
-    for (int i : major_list_) {
-      ModelBlock& b = blocks_[i];
-      if (!b.hits(ctx.tick)) continue;
-      current_ = i;
-      b.block->output(ctx);
+    for (const PassEntry& e : major_list_) {
+      if (!e.due(ctx.tick)) continue;
+      current_ = e.index;
+      e.block->output(ctx);
     }
   } else {
-    for (int i : minor_list_) {
-      current_ = i;
-      blocks_[i].block->output(ctx);
+    for (const PassEntry& e : minor_list_) {
+      current_ = e.index;
+      e.block->output(ctx);
     }
   }
 }
 
 void Model::updates(const StepContext& ctx) {
-  for (int i : update_list_) {
-    ModelBlock& b = blocks_[i];
-    if (!b.hits(ctx.tick)) continue;
-    current_ = i;
-    b.block->update(ctx);
+  for (const PassEntry& e : update_list_) {
+    if (!e.due(ctx.tick)) continue;
+    current_ = e.index;
+    e.block->update(ctx);
   }
 }
 
 void Model::derivatives(const StepContext& ctx) {
-  for (int i : deriv_list_) {
-    current_ = i;
-    blocks_[i].block->derivatives(ctx);
+  for (const PassEntry& e : deriv_list_) {
+    current_ = e.index;
+    e.block->derivatives(ctx);
   }
 }
 

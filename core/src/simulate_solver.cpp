@@ -31,7 +31,7 @@ struct StagePass {
       index = stageBlocks(m);
     } else {
       for (int f : m.order())
-        if (m.blocks()[f].sample_time.isContinuous()) index.push_back(f);
+        if (m.blocks()[f].sample_time.isContinuous() && !m.blocks()[f].view) index.push_back(f);
     }
     for (int f : index) block.push_back(m.block(f).block.get());
   }
@@ -146,12 +146,14 @@ std::vector<int> stageBlocks(const Model& m) {
     work.pop_back();
     for (int sig : blocks[c].inputs) {
       const int b = m.signalList()[sig].block;
-      if (!needed[b] && blocks[b].sample_time.isContinuous()) needed[b] = 1, work.push_back(b);
+      // A view is its input's storage: follow it. A held output is the major step's: stop there.
+      if (!needed[b] && blocks[b].sample_time.isContinuous() && !blocks[b].held_at_stages)
+        needed[b] = 1, work.push_back(b);
     }
   }
   std::vector<int> list;
   for (int f : m.order())
-    if (needed[f] && blocks[f].sample_time.isContinuous()) list.push_back(f);
+    if (needed[f] && blocks[f].sample_time.isContinuous() && !blocks[f].view) list.push_back(f);
   return list;
 }
 

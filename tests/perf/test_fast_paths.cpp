@@ -2,7 +2,9 @@
 // (core/src/simulate_internal.hpp: at solver stages only the Continuous blocks that feed a state
 // derivative run)
 // must leave every logged sample bit for bit unchanged, with each solver, on the flagship and on
-// a generated chain mixing continuous and discrete blocks; and it must actually prune.
+// a generated chain mixing continuous and discrete blocks; and it must actually prune. The same
+// for the StepHints plan (views for Demux, no update() calls for memoryless blocks, scheduler
+// outputs held at stages) against the plan that calls every block.
 #include <algorithm>
 #include <filesystem>
 
@@ -71,16 +73,18 @@ Both runBoth(const nlohmann::json& doc, const std::filesystem::path& as_file) {
   return b;
 }
 
-void expectIdentical(const Both& b) {
-  ASSERT_TRUE(b.pruned.complete) << (b.pruned.error ? b.pruned.error->what() : "");
-  ASSERT_TRUE(b.full.complete);
-  ASSERT_EQ(b.pruned.columns, b.full.columns);
-  ASSERT_EQ(b.pruned.samples.size(), b.full.samples.size());
-  ASSERT_GT(b.pruned.rows(), 100u);
+void expectSame(const superblock::RunResult& fast, const superblock::RunResult& ref, const char* what) {
+  ASSERT_TRUE(fast.complete) << (fast.error ? fast.error->what() : "");
+  ASSERT_TRUE(ref.complete);
+  ASSERT_EQ(fast.columns, ref.columns);
+  ASSERT_EQ(fast.samples.size(), ref.samples.size());
+  ASSERT_GT(fast.rows(), 100u);
   std::size_t differ = 0;
-  for (std::size_t i = 0; i < b.full.samples.size(); ++i) differ += b.pruned.samples[i] != b.full.samples[i];
-  EXPECT_EQ(differ, 0u) << "samples that differ between the pruned and the full stage pass";
+  for (std::size_t i = 0; i < ref.samples.size(); ++i) differ += fast.samples[i] != ref.samples[i];
+  EXPECT_EQ(differ, 0u) << "samples that differ between " << what;
 }
+
+void expectIdentical(const Both& b) { expectSame(b.pruned, b.full, "the pruned and the full stage pass"); }
 
 class StagePruning : public ::testing::TestWithParam<std::string> {};
 
@@ -118,6 +122,121 @@ TEST(FiniteCheck, LocatesTheElementAndTheStep) {
   EXPECT_NE(r.error->message().find("element 2 of output 'y' of block 'g' (Gain) is Inf at t=0.25"), std::string::npos)
       << r.error->message();
   EXPECT_EQ(r.rows(), 250u);  // t = 0 .. 0.249 kept
+}
+
+// ---- StepHints: the hinted plan against the plan that calls every block ----
+
+struct HintRuns {
+  superblock::RunResult hinted, plain;
+  int views = 0, held = 0;
+  std::size_t hinted_signals = 0, plain_signals = 0;
+};
+
+HintRuns runHints(const nlohmann::json& doc, const std::filesystem::path& as_file) {
+  const superblock::DiagramNode d = superblock::loadDiagram(doc, as_file, registry(), {});
+  HintRuns h;
+  EXPECT_TRUE(superblock::stepHints());
+  auto hinted = superblock::compile(d, registry());
+  superblock::setStepHints(false);
+  auto plain = superblock::compile(d, registry());
+  superblock::setStepHints(true);
+  for (const auto& b : hinted->blocks()) h.views += b.view, h.held += b.held_at_stages;
+  for (const auto& b : plain->blocks()) EXPECT_FALSE(b.view || b.held_at_stages) << b.path;
+  h.hinted_signals = hinted->signalBuffer().size();
+  h.plain_signals = plain->signalBuffer().size();
+  h.hinted = superblock::simulate(*hinted);
+  h.plain = superblock::simulate(*plain);
+  return h;
+}
+
+void expectIdentical(const HintRuns& h) { expectSame(h.hinted, h.plain, "the hinted and the plain plan"); }
+
+class StepHintsPlan : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(StepHintsPlan, FlagshipUnchanged) {
+  const HintRuns h = runHints(flagship(GetParam()), thesis() / "scenarios" / "fast_path_test.json");
+  expectIdentical(h);
+  // cmd_split and the H / surface splits are views; the A, B, H and limit schedulers step only.
+  EXPECT_GE(h.views, 3);
+  EXPECT_GE(h.held, 4);
+  EXPECT_LT(h.hinted_signals, h.plain_signals);
+}
+
+INSTANTIATE_TEST_SUITE_P(Solvers, StepHintsPlan, ::testing::Values("rk4", "euler", "dopri5"));
+
+// A Demux of a Demux of a Mux: the Mux's inputs are written into its output, the inner views resolve through the outer one into the Mux's
+// storage, every logged view equals its element of the source, and the plain plan agrees.
+TEST(StepHintsViews, ViewOfAViewIsTheSourceElement) {
+  using nlohmann::json;
+  const json doc = {
+      {"format", "superblock/1"}, {"name", "views"},
+      {"simulation", {{"t_final", 1.0}, {"step", 0.01}}},
+      {"blocks", {{{"id", "a"}, {"type", "Sine"}, {"params", {{"amplitude", 1.0}, {"frequency", 2.0}}}},
+                  {{"id", "b"}, {"type", "TransferFunction"}, {"params", {{"num", {1.0}}, {"den", {1.0, 3.0}}}}},
+                  {{"id", "c"}, {"type", "Step"}, {"params", {{"time", 0.5}, {"after", 2.0}}}},
+                  {{"id", "mux"}, {"type", "Mux"}, {"params", {{"widths", {1, 1, 1}}}}},
+                  {{"id", "outer"}, {"type", "Demux"}, {"params", {{"widths", {2, 1}}}}},
+                  {{"id", "inner"}, {"type", "Demux"}, {"params", {{"widths", {1, 1}}}}},
+                  {{"id", "g"}, {"type", "Gain"}, {"params", {{"K", -3.0}}}}}},
+      {"connections", json::array({json::array({"a.y", "mux.u1"}), json::array({"a.y", "b.u"}),
+                                   json::array({"b.y", "mux.u2"}), json::array({"c.y", "mux.u3"}),
+                                   json::array({"mux.y", "outer.u"}), json::array({"outer.y1", "inner.u"}),
+                                   json::array({"inner.y2", "g.u"})})},
+      {"log", json::array({{{"signal", "inner.y1"}}, {{"signal", "inner.y2"}}, {{"signal", "outer.y2"}},
+                           {{"signal", "a.y"}}, {{"signal", "b.y"}}, {{"signal", "c.y"}}, {{"signal", "g.y"}}})}};
+  const HintRuns h = runHints(doc, thesis() / "views_test.json");
+  expectIdentical(h);
+  EXPECT_EQ(h.views, 3);  // mux (a, b, c write into it), outer, inner
+  EXPECT_EQ(h.plain_signals - h.hinted_signals, 8u);  // a, b, c; outer's 2 + 1; inner's 1 + 1
+  const superblock::RunResult& r = h.hinted;
+  ASSERT_EQ(r.columns.size(), 8u);
+  for (std::size_t row = 0; row < r.rows(); ++row) {
+    const double* v = r.samples.data() + row * r.columns.size();
+    EXPECT_EQ(v[1], v[4]);  // inner.y1 = a.y
+    EXPECT_EQ(v[2], v[5]);  // inner.y2 = b.y
+    EXPECT_EQ(v[3], v[6]);  // outer.y2 = c.y
+    EXPECT_EQ(v[7], -3.0 * v[5]);
+  }
+}
+
+// A Mux fed the same signal twice cannot hold it in two places: it stays a copying block.
+TEST(StepHintsViews, MuxOfOneSignalTwiceStillCopies) {
+  using nlohmann::json;
+  const json doc = {
+      {"format", "superblock/1"}, {"name", "mux_twice"},
+      {"simulation", {{"t_final", 2.0}, {"step", 0.01}}},
+      {"blocks", {{{"id", "a"}, {"type", "Sine"}, {"params", {{"amplitude", 1.0}, {"frequency", 2.0}}}},
+                  {{"id", "mux"}, {"type", "Mux"}, {"params", {{"widths", {1, 1}}}}},
+                  {{"id", "g"}, {"type", "Gain"}, {"params", {{"K", json::array({json::array({1.0, -2.0})})}}}}}},
+      {"connections", json::array({json::array({"a.y", "mux.u1"}), json::array({"a.y", "mux.u2"}),
+                                   json::array({"mux.y", "g.u"})})},
+      {"log", json::array({{{"signal", "a.y"}}, {{"signal", "g.y"}}})}};
+  const HintRuns h = runHints(doc, thesis() / "mux_twice.json");
+  expectIdentical(h);
+  EXPECT_EQ(h.views, 0);
+  const superblock::RunResult& r = h.hinted;
+  for (std::size_t row = 0; row < r.rows(); ++row)
+    EXPECT_EQ(r.samples[row * 3 + 2], r.samples[row * 3 + 1] + -2.0 * r.samples[row * 3 + 1]);
+}
+
+// A non-finite value read through a view is reported at the block that computed it.
+TEST(StepHintsViews, NonFiniteIsNamedAtTheProducerNotTheView) {
+  using nlohmann::json;
+  const json doc = {
+      {"format", "superblock/1"}, {"name", "view_overflow"},
+      {"simulation", {{"t_final", 1.0}, {"step", 0.001}}},
+      {"blocks", {{{"id", "s"}, {"type", "Step"}, {"params", {{"time", 0.25}, {"before", {0.0, 0.0}}, {"after", {1.0, 1e308}}}}},
+                  {{"id", "g"}, {"type", "Gain"}, {"params", {{"K", 10.0}}}},
+                  {{"id", "split"}, {"type", "Demux"}, {"params", {{"widths", {1, 1}}}}}}},
+      {"connections", json::array({json::array({"s.y", "g.u"}), json::array({"g.y", "split.u"})})},
+      {"log", json::array({{{"signal", "split.y2"}}})}};
+  const superblock::DiagramNode d = superblock::loadDiagram(doc, thesis() / "view_overflow.json", registry(), {});
+  auto m = superblock::compile(d, registry());
+  ASSERT_TRUE(m->blocks()[m->findBlock("split")].view);
+  const superblock::RunResult r = superblock::simulate(*m);
+  ASSERT_TRUE(r.error.has_value());
+  EXPECT_NE(r.error->message().find("element 1 of output 'y' of block 'g' (Gain) is Inf at t=0.25"), std::string::npos)
+      << r.error->message();
 }
 
 }  // namespace

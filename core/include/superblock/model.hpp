@@ -53,6 +53,9 @@ struct ModelBlock {
   int xd_offset = 0;         // discrete states: Xd[xd_offset .. xd_offset + nxd)
   int nxd = 0;
   std::uint64_t seed = 0;    // InitContext::seed
+  // From StepHints (step_hints.hpp), fixed by compile():
+  bool view = false;          // every output a slice of an input: never called in the step loop
+  bool held_at_stages = false;  // output() not needed at solver stages
 
   // Whether the block's output()/update() run at major step `tick`.
   bool hits(std::int64_t tick) const {
@@ -74,6 +77,7 @@ struct ModelSignal {
   int port = -1;           // output index of that block
   std::size_t offset = 0;  // first element in Model::signalBuffer()
   int width = 0;
+  bool view = false;       // a slice of another signal's storage (StepHints::outputIsSlice)
 };
 
 // One column of the log (after "time").
@@ -133,9 +137,11 @@ class Model {
   // as Error(BlockFailure) located at the block.
   void initialize();
   // ctx.major: output() of every block that hits at ctx.tick, in order. Otherwise (a solver
-  // stage): output() of the Continuous blocks, in order, with ctx.major == false.
+  // stage): output() of the Continuous blocks, in order, with ctx.major == false. Views
+  // (ModelBlock::view) are never called: their outputs are their input's storage.
   void outputs(const StepContext& ctx);
-  // update() of the Discrete blocks that hit and of every Continuous block, in order.
+  // update() of the Discrete blocks that hit and of every Continuous block, in order, except the
+  // blocks whose StepHints say update() does nothing.
   void updates(const StepContext& ctx);
   // derivatives() of the blocks with continuous states.
   void derivatives(const StepContext& ctx);
@@ -151,10 +157,23 @@ class Model {
   std::vector<ModelBlock> blocks_;
   std::map<std::string, int> block_index_;
   std::vector<int> order_;
-  std::vector<int> major_list_;   // = order_
-  std::vector<int> minor_list_;   // Continuous blocks, in order
-  std::vector<int> update_list_;  // Discrete and Continuous blocks, in order
-  std::vector<int> deriv_list_;   // blocks with continuous states, in order
+  // One entry of a pass: the block and when it is due, copied out of ModelBlock so that the step
+  // loop walks one flat array.
+  struct PassEntry {
+    Block* block = nullptr;
+    int index = -1;               // into blocks_
+    std::int64_t period = 0;      // 0: every major step (Continuous); -1: tick 0 only (Constant)
+    std::int64_t offset = 0;
+    bool due(std::int64_t tick) const {
+      if (period == 0) return true;
+      if (period < 0) return tick == 0;
+      return tick >= offset && (tick - offset) % period == 0;
+    }
+  };
+  std::vector<PassEntry> major_list_;   // order_ without views
+  std::vector<PassEntry> minor_list_;   // Continuous blocks, in order, without views
+  std::vector<PassEntry> update_list_;  // Discrete and Continuous blocks that need update(), in order
+  std::vector<PassEntry> deriv_list_;   // blocks with continuous states, in order
   std::vector<int> root_inports_;
   std::vector<int> root_outports_;
   std::vector<ModelSignal> signal_list_;
