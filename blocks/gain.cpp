@@ -1,11 +1,12 @@
 // Gain: y = K u, K a scalar (elementwise) or an r x c matrix.
 #include "block_util.hpp"
 #include "std_blocks.hpp"
+#include "superblock/small_product.hpp"
 
 namespace superblock::stdblocks {
 namespace {
 
-class Gain final : public Block {
+class Gain final : public Block, public NoUpdate {
  public:
   explicit Gain(const Params& p) : K_(p.matrix("K")), where_(p.blockLocation()) {
     scalar_ = K_.rows() == 1 && K_.cols() == 1;
@@ -26,9 +27,13 @@ class Gain final : public Block {
   }
 
   void output(const StepContext&) override {
+    if (scalar_ && outputWidth(0) == 1) {  // the common case: no Eigen expression for one element
+      *outData(0) = K_(0, 0) * *inData(0);
+      return;
+    }
     Eigen::Map<Eigen::VectorXd> y = out(0);
     if (scalar_) y = K_(0, 0) * in(0);
-    else y.noalias() = K_ * in(0);
+    else multiply(y, K_, in(0));
   }
 
  private:

@@ -48,6 +48,11 @@ class Integrator final : public Block {
   }
 
   void output(const StepContext&) override {
+    if (n_ == 1) {  // the same max/min as Eigen's one-element expression below
+      const double v = x().data()[0];
+      *outData(0) = limited_ ? std::min(std::max(v, lower_(0)), upper_(0)) : v;
+      return;
+    }
     if (limited_) out(0) = x().cwiseMax(lower_).cwiseMin(upper_);
     else out(0) = x();
   }

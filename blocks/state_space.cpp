@@ -1,11 +1,12 @@
 // StateSpace: dx/dt = A x + B u, y = C x + D u.
 #include "state_space_model.hpp"
 #include "std_blocks.hpp"
+#include "superblock/small_product.hpp"
 
 namespace superblock::stdblocks {
 namespace {
 
-class StateSpace final : public Block {
+class StateSpace final : public Block, public NoUpdate {
  public:
   StateSpace(StateSpaceModel m, const Location& where) : m_(std::move(m)), where_(where) {
     feedthrough_ = m_.hasFeedthrough();
@@ -20,26 +21,99 @@ class StateSpace final : public Block {
   }
   bool feedthrough(int, int) const override { return feedthrough_; }
   int continuousStates() const override { return static_cast<int>(m_.A.rows()); }
-  void initialize(const InitContext&) override { x() = m_.x0; }
-
-  void output(const StepContext&) override {
-    Eigen::Map<Eigen::VectorXd> y = out(0);
-    if (m_.A.rows() > 0) y.noalias() = m_.C * x();
-    else y.setZero();
-    if (feedthrough_) y.noalias() += m_.D * in(0);
+  void initialize(const InitContext&) override {
+    x() = m_.x0;
+    xs_ = m_.A.rows() > 0 ? x().data() : nullptr;
+    dxs_ = m_.A.rows() > 0 ? dx().data() : nullptr;
+    const int n = static_cast<int>(m_.A.rows()), mi = static_cast<int>(m_.B.cols());
+    const int p = static_cast<int>(m_.C.rows());
+    kernels_ = pick(n, mi, p);
+    if (n == 1 && mi == 1 && p == 1)
+      a_ = m_.A(0, 0), b_ = m_.B(0, 0), c_ = m_.C(0, 0), d_ = feedthrough_ ? m_.D(0, 0) : 0.0;
+    Ar_ = m_.A, Br_ = m_.B, Cr_ = m_.C;
+    if (feedthrough_) Dr_ = m_.D;
   }
 
-  void derivatives(const StepContext&) override {
-    Eigen::Map<Eigen::VectorXd> d = dx();
-    d.noalias() = m_.A * x();
-    d.noalias() += m_.B * in(0);
-  }
+  void output(const StepContext&) override { (this->*kernels_.output)(); }
+  void derivatives(const StepContext&) override { (this->*kernels_.derivatives)(); }
 
  private:
+  // Kernels chosen once by size: first-order SISO (actuator lags, anti-aliasing filters) as
+  // scalars; n <= 4 with m, p <= 2 (the thesis airframe, the peer plant) with fixed-size Eigen
+  // maps that unroll; anything else with dynamic maps. Row-major copies of A, B, C, D keep the
+  // same sums in the same order in the fixed and the dynamic kernels.
+  struct Kernels {
+    void (StateSpace::*output)();
+    void (StateSpace::*derivatives)();
+  };
+  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  // R x C row-major (a column vector is stored the same either way; Eigen wants it ColMajor).
+  template <int R, int C>
+  using Fixed = Eigen::Matrix<double, R, C, (C == 1 && R != 1) ? Eigen::ColMajor : Eigen::RowMajor>;
+
+  template <int N, int M, int P>
+  static constexpr Kernels fixedKernels() {
+    return {&StateSpace::outputFixed<N, M, P>, &StateSpace::derivativesFixed<N, M, P>};
+  }
+  template <int N>
+  static Kernels pickN(int m, int p) {
+    if (m == 1) return p == 1 ? fixedKernels<N, 1, 1>() : fixedKernels<N, 1, 2>();
+    return p == 1 ? fixedKernels<N, 2, 1>() : fixedKernels<N, 2, 2>();
+  }
+  static Kernels pick(int n, int m, int p) {
+    if (n == 1 && m == 1 && p == 1) return {&StateSpace::outputScalar, &StateSpace::derivativesScalar};
+    if (m <= 2 && p <= 2) {
+      switch (n) {
+        case 2: return pickN<2>(m, p);
+        case 3: return pickN<3>(m, p);
+        case 4: return pickN<4>(m, p);
+        default: break;
+      }
+    }
+    return {&StateSpace::outputDynamic, &StateSpace::derivativesDynamic};
+  }
+
+  void outputScalar() { *outData(0) = feedthrough_ ? c_ * *xs_ + d_ * *inData(0) : c_ * *xs_; }
+  void derivativesScalar() { *dxs_ = a_ * *xs_ + b_ * *inData(0); }
+
+  template <int N, int M, int P>
+  void outputFixed() {
+    Eigen::Map<Eigen::Matrix<double, P, 1>> y(outData(0));
+    y.noalias() = Eigen::Map<const Fixed<P, N>>(Cr_.data())
+                      .lazyProduct(Eigen::Map<const Eigen::Matrix<double, N, 1>>(xs_));
+    if (feedthrough_)
+      y.noalias() += Eigen::Map<const Fixed<P, M>>(Dr_.data())
+                         .lazyProduct(Eigen::Map<const Eigen::Matrix<double, M, 1>>(inData(0)));
+  }
+  template <int N, int M, int P>
+  void derivativesFixed() {
+    Eigen::Map<Eigen::Matrix<double, N, 1>> d(dxs_);
+    d.noalias() = Eigen::Map<const Fixed<N, N>>(Ar_.data())
+                      .lazyProduct(Eigen::Map<const Eigen::Matrix<double, N, 1>>(xs_));
+    d.noalias() += Eigen::Map<const Fixed<N, M>>(Br_.data())
+                       .lazyProduct(Eigen::Map<const Eigen::Matrix<double, M, 1>>(inData(0)));
+  }
+
+  void outputDynamic() {
+    Eigen::Map<Eigen::VectorXd> y = out(0);
+    if (m_.A.rows() > 0) multiply(y, Cr_, x());
+    else y.setZero();
+    if (feedthrough_) multiplyAdd(y, Dr_, in(0));
+  }
+  void derivativesDynamic() {
+    multiply(dx(), Ar_, x());
+    multiplyAdd(dx(), Br_, in(0));
+  }
+
   StateSpaceModel m_;
   Location where_;
   InferRounds rounds_;
   bool feedthrough_ = false;
+  Kernels kernels_{};
+  RowMajor Ar_, Br_, Cr_, Dr_;
+  double a_ = 0, b_ = 0, c_ = 0, d_ = 0;
+  double* xs_ = nullptr;
+  double* dxs_ = nullptr;
 };
 
 }  // namespace

@@ -5,7 +5,7 @@
 namespace superblock::stdblocks {
 namespace {
 
-class Sum final : public Block {
+class Sum final : public Block, public NoUpdate {
  public:
   explicit Sum(const Params& p) : where_(p.blockLocation()) {
     const std::string& signs = p.string("signs");
@@ -25,6 +25,13 @@ class Sum final : public Block {
   void output(const StepContext&) override {
     double* y = outData(0);
     const int n = outputWidth(0), m = static_cast<int>(sign_.size());
+    if (n == 1) {  // scalar signals, the common case: no width test per input
+      double acc = 0.0;
+      const double* sign = sign_.data();
+      for (int k = 0; k < m; ++k) acc += sign[k] * *inData(k);
+      *y = acc;
+      return;
+    }
     for (int i = 0; i < n; ++i) {
       double acc = 0.0;
       for (int k = 0; k < m; ++k) acc += sign_[k] * inData(k)[inputWidth(k) == 1 ? 0 : i];

@@ -8,6 +8,7 @@
 #include "aero_blocks.hpp"
 #include "aero_util.hpp"
 #include "flight_data.hpp"
+#include "superblock/step_hints.hpp"
 
 namespace superblock::aero {
 namespace {
@@ -17,7 +18,7 @@ struct Segment {
   Eigen::Index from, to;
 };
 
-class GainScheduler final : public Block {
+class GainScheduler final : public Block, public StepHints {
  public:
   explicit GainScheduler(const Params& p) {
     const bool has_file = p.given("file"), has_values = p.given("values");
@@ -88,7 +89,16 @@ class GainScheduler final : public Block {
 
   void initialize(const InitContext& ctx) override {
     cursor_ = 0;
+    written_ = -1;
     h_ = ctx.base_step;
+  }
+
+  bool needsUpdate() const override { return false; }
+  // Steps take effect at major steps (below), so without ramps the output is the major step's
+  // at every solver stage and the engine need not call it there.
+  bool outputHeldBetweenMajorSteps() const override {
+    return std::none_of(segments_.begin(), segments_.end(),
+                        [](const Segment& g) { return g.t_end > g.t_start; });
   }
 
   void output(const StepContext& ctx) override {
@@ -111,6 +121,11 @@ class GainScheduler final : public Block {
                    ? 1.0
                    : std::clamp((t - g.t_start) / (g.t_end - g.t_start), 0.0, 1.0);
     }
+    // The same segment at the same end of its blend writes the same values again: skip that (the
+    // buffer is only ours). During a ramp lambda moves, so nothing is skipped.
+    const Eigen::Index key = lambda == 1.0 ? 2 * cursor_ + 1 : lambda == 0.0 ? 2 * cursor_ : -1;
+    if (key >= 0 && key == written_) return;
+    written_ = key;
     double* y = outData(0);
     for (Eigen::Index j = 0; j < values_.cols(); ++j)
       y[j] = values_(from, j) + lambda * (values_(to, j) - values_(from, j));
@@ -122,6 +137,7 @@ class GainScheduler final : public Block {
   std::vector<Segment> segments_;
   Eigen::Index initial_ = 0;
   Eigen::Index cursor_ = 0;  // number of segments started
+  Eigen::Index written_ = -1;  // 2 * cursor + (lambda == 1) of the values written; -1: none, a ramp
   double h_ = 0.0;           // base step (s)
 };
 

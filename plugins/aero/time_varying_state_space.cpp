@@ -4,13 +4,15 @@
 
 #include "aero_blocks.hpp"
 #include "aero_util.hpp"
+#include "superblock/small_product.hpp"
+#include "superblock/step_hints.hpp"
 
 namespace superblock::aero {
 namespace {
 
 using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
-class TimeVaryingStateSpace final : public Block {
+class TimeVaryingStateSpace final : public Block, public StepHints {
  public:
   explicit TimeVaryingStateSpace(const Params& p)
       : C_(p.matrix("C")), where_(p.blockLocation()) {
@@ -49,27 +51,54 @@ class TimeVaryingStateSpace final : public Block {
   bool feedthrough(int, int) const override { return false; }
   int continuousStates() const override { return n_; }
 
-  void initialize(const InitContext&) override { x() = x0_; }
+  void initialize(const InitContext&) override {
+    x() = x0_;
+    // The thesis A/C (4 states, 2 surfaces, 2 outputs) gets a fixed-size kernel: the product
+    // unrolls, with the same sums in the same order as the dynamic one.
+    fixed_ = n_ == 4 && m_ == 2 && C_.rows() == 2;
+  }
+
+  bool needsUpdate() const override { return false; }
 
   void output(const StepContext&) override {
-    auto y = out(0);
-    y.noalias() = C_ * x();
+    if (fixed_) return outputFixed<4, 2>();
+    multiply(out(0), C_, x());
     out(1) = x();
   }
 
   void derivatives(const StepContext&) override {
+    if (fixed_) return derivativesFixed<4, 2>();
     const Eigen::Map<const RowMajor> A(inData(1), n_, n_);
     const Eigen::Map<const RowMajor> B(inData(2), n_, m_);
-    auto d = dx();
-    d.noalias() = A * x();
-    d.noalias() += B * in(0);
+    multiply(dx(), A, x());
+    multiplyAdd(dx(), B, in(0));
   }
 
  private:
+  template <int N, int P>
+  void outputFixed() {
+    const Eigen::Map<const Eigen::Matrix<double, N, 1>> xs(x().data());
+    Eigen::Map<Eigen::Matrix<double, P, 1>>(outData(0)).noalias() =
+        C_.topLeftCorner<P, N>().lazyProduct(xs);
+    Eigen::Map<Eigen::Matrix<double, N, 1>>(outData(1)) = xs;
+  }
+
+  template <int N, int M>
+  void derivativesFixed() {
+    const Eigen::Map<const Eigen::Matrix<double, N, N, Eigen::RowMajor>> A(inData(1));
+    const Eigen::Map<const Eigen::Matrix<double, N, M, Eigen::RowMajor>> B(inData(2));
+    const Eigen::Map<const Eigen::Matrix<double, N, 1>> xs(x().data());
+    const Eigen::Map<const Eigen::Matrix<double, M, 1>> u(inData(0));
+    Eigen::Map<Eigen::Matrix<double, N, 1>> d(dx().data());
+    d.noalias() = A.lazyProduct(xs);
+    d.noalias() += B.lazyProduct(u);
+  }
+
   Eigen::MatrixXd C_;
   Eigen::VectorXd x0_;
   Location where_;
   int n_ = 0, m_ = 0;
+  bool fixed_ = false;
 };
 
 }  // namespace

@@ -68,8 +68,10 @@ bool PorterPI::setStepResponse(const Eigen::Ref<const Eigen::MatrixXd>& H) {
 }
 
 void PorterPI::output(const Eigen::Ref<const Eigen::VectorXd>& e, Eigen::Ref<Eigen::VectorXd> u) const {
-  u.noalias() = K1_ * e;
-  u.noalias() += K2_ * Z_;
+  // m is a handful of surfaces: the coefficient-wise product, not Eigen's GEMV kernel (whose
+  // dispatch costs more than the 2x2 arithmetic); the same sums in the same order.
+  u.noalias() = K1_.lazyProduct(e);
+  u.noalias() += K2_.lazyProduct(Z_);
 }
 
 bool PorterPI::update(const Eigen::Ref<const Eigen::VectorXd>& e, const Eigen::Ref<const Eigen::VectorXd>& u,
