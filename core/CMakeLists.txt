@@ -9,16 +9,24 @@ target_include_directories(superblock_core PUBLIC
 target_link_libraries(superblock_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Qt6::Core
   PRIVATE Boost::headers muparser::muparser)
-# MAT-file output (--format mat) through Debian's libmatio.
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(matio REQUIRED IMPORTED_TARGET matio)
-target_link_libraries(superblock_core PRIVATE PkgConfig::matio)
+target_link_libraries(superblock_core PRIVATE ${CMAKE_DL_LIBS})
 target_compile_definitions(superblock_core PRIVATE
   SUPERBLOCK_PLUGIN_RELDIR="${SUPERBLOCK_PLUGIN_RELDIR}")
 install(TARGETS superblock_core EXPORT SuperblockTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/superblock DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+# MAT-file output (--format mat) through Debian's libmatio, in a module the core loads on first
+# use (src/signal_mat_module.cpp): lib/superblock/libsuperblock_mat.so, in the build and install trees.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(matio REQUIRED IMPORTED_TARGET matio)
+add_library(superblock_mat MODULE mat/signal_mat.cpp)
+target_link_libraries(superblock_mat PRIVATE superblock_core PkgConfig::matio)
+set_target_properties(superblock_mat PROPERTIES PREFIX "lib" OUTPUT_NAME superblock_mat
+  LIBRARY_OUTPUT_DIRECTORY "${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/superblock"
+  INSTALL_RPATH "$ORIGIN/..")
+install(TARGETS superblock_mat LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/superblock)
 
 # The analysis tools (linearize, analyze): a separate library on top of the core.
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/analysis/CMakeLists.txt")

@@ -1,4 +1,7 @@
 // signals.mat through libmatio: time, one N x width matrix per log entry, and the column names.
+// Built as its own module (libsuperblock_mat.so), loaded by the core the first time a MAT file is
+// written: libmatio pulls HDF5 and its network and crypto libraries, whose loading cost every
+// start of the CLI ~15 ms when they were linked into libsuperblock.
 #include <matio.h>
 
 #include <cctype>
@@ -62,7 +65,9 @@ MatVarPtr cellOfText(const char* name, const std::vector<std::string>& texts) {
 
 }  // namespace
 
-void writeSignalsMat(const std::filesystem::path& file, const RunResult& result) {
+namespace {
+
+void writeMat(const std::filesystem::path& file, const RunResult& result) {
   const Location where{file.string(), "", "", -1.0};
   std::unique_ptr<mat_t, MatFileCloser> mat(Mat_CreateVer(file.c_str(), nullptr, MAT_FT_MAT5));
   if (!mat) throw Error(ErrorCode::Io, where, "cannot create the MAT file " + file.string());
@@ -99,4 +104,12 @@ void writeSignalsMat(const std::filesystem::path& file, const RunResult& result)
     throw Error(ErrorCode::Io, where, "cannot finish the MAT file " + file.string());
 }
 
+}  // namespace
+
 }  // namespace superblock
+
+// The module's one entry point (signal_mat_module.cpp resolves it by this name).
+extern "C" void superblock_write_signals_mat(const std::filesystem::path& file,
+                                             const superblock::RunResult& result) {
+  superblock::writeMat(file, result);
+}

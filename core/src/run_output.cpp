@@ -75,10 +75,18 @@ void writeRun(const std::filesystem::path& dir, const DiagramNode& diagram, cons
   if (format == SignalFormat::Mat) {
     writeSignalsMat(dir / signalFileName(format), result);
   } else {
-    // signals.csv
+    // signals.csv, written in chunks through one reused buffer: a long run's file is not held
+    // in memory twice (samples and text), and no page of it is touched more than once.
+    const std::filesystem::path file = dir / "signals.csv";
+    std::ofstream out(file, std::ios::binary | std::ios::trunc);
+    constexpr std::size_t kChunk = 1 << 18;
     std::string csv;
+    csv.reserve(kChunk + 4096);
+    const auto flush = [&] {
+      if (out) out.write(csv.data(), static_cast<std::streamsize>(csv.size()));
+      csv.clear();
+    };
     const std::size_t ncol = result.columns.size();
-    csv.reserve(64 + result.samples.size() * 12);
     for (std::size_t c = 0; c < ncol; ++c) {
       if (c) csv += ',';
       appendField(csv, result.columns[c]);
@@ -91,8 +99,11 @@ void writeRun(const std::filesystem::path& dir, const DiagramNode& diagram, cons
         appendNumber(csv, v[c]);
       }
       csv += '\n';
+      if (csv.size() >= kChunk) flush();
     }
-    writeFile(dir / "signals.csv", csv);
+    flush();
+    out.close();
+    if (!out) throw Error(ErrorCode::Io, {file.string(), "", "", -1.0}, "cannot write " + file.string());
   }
 
   // run.json
