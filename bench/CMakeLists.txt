@@ -31,3 +31,17 @@ superblock_add_bench(bench_estimator estimator.cpp)
 target_link_libraries(bench_estimator PRIVATE superblock_adaptive_kernels)
 add_executable(peer_check peers/peer_check.cpp)
 target_link_libraries(peer_check PRIVATE superblock_core)
+
+# The sweep benchmark runs the CLI (and mpirun, when installed) as subprocesses.
+find_program(SUPERBLOCK_BENCH_MPIRUN NAMES mpirun mpiexec)
+if(NOT SUPERBLOCK_BENCH_MPIRUN)
+  set(SUPERBLOCK_BENCH_MPIRUN "")
+endif()
+add_executable(bench_sweep sweep.cpp)
+target_link_libraries(bench_sweep PRIVATE benchmark::benchmark Qt6::Core)
+target_compile_definitions(bench_sweep PRIVATE
+  SUPERBLOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SUPERBLOCK_CLI="$<TARGET_FILE:superblock>"
+  SUPERBLOCK_MPIRUN="${SUPERBLOCK_BENCH_MPIRUN}"
+  SUPERBLOCK_BENCH_OUT="${PROJECT_BINARY_DIR}/bench-results")
+add_dependencies(bench_sweep superblock superblock_std superblock_aero superblock_adaptive)

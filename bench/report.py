@@ -10,9 +10,10 @@ peer_tf = float(sys.argv[2])
 UNIT = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
 
 
-def gbench(name):
+def gbench(name, wall=False):
     """{benchmark name: (min CPU time s, counters of that run)} over the repetitions. CPU time:
-    the machine may be shared; for these single-threaded programs it equals wall time when idle."""
+    the machine may be shared; for these single-threaded programs it equals wall time when idle.
+    wall: real time instead (the sweeps, whose work is in child processes)."""
     f = out / f"{name}.json"
     try:
         runs = json.loads(f.read_text())["benchmarks"]
@@ -22,7 +23,7 @@ def gbench(name):
     for b in runs:
         if b.get("run_type") != "iteration":
             continue
-        t = b["cpu_time"] * UNIT[b["time_unit"]]
+        t = b["real_time" if wall else "cpu_time"] * UNIT[b["time_unit"]]
         n = b["run_name"]
         if n not in best or t < best[n][0]:
             best[n] = (t, b)
@@ -96,6 +97,14 @@ for p in (4, 20, 40):
     u, c = es.get(f"BM_Hagglund_UD/{p}"), es.get(f"BM_Covariance_RLS/{p}")
     if u and c:
         row(f"estimator update, p = {p}: U-D / covariance", f"{fmt(u[0])} / {fmt(c[0])}")
+
+sw = gbench("bench_sweep", wall=True)
+for kind, label in (("Threads", "threads"), ("MpiRanks", "MPI ranks")):
+    one, two = sw.get(f"BM_Sweep_{kind}/1/iterations:2/real_time"), sw.get(f"BM_Sweep_{kind}/2/iterations:2/real_time")
+    if one and two:
+        r1, r2 = one[1]["cases_per_s"], two[1]["cases_per_s"]
+        row(f"sweep, 200-case Monte Carlo, 1 / 2 {label}: cases/s", f"{r1:.1f} / {r2:.1f}")
+        row(f"parallel efficiency, 2 {label}", f"{100 * r2 / (2 * r1):.0f} %", ">= 90 %", r2 / (2 * r1) >= 0.9)
 
 peer = {n: hyper(f"peer_{n}") for n in ("superblock", "octave", "xcos")}
 if all(peer.values()):

@@ -2,8 +2,10 @@
 // results.csv in case order; only the main thread of a rank calls MPI (MPI_THREAD_FUNNELED).
 #include <mpi.h>
 
+#include <chrono>
 #include <cstring>
 #include <iostream>
+#include <thread>
 #include <vector>
 
 #include "sweep_mpi.hpp"
@@ -49,8 +51,15 @@ void Session::receive(const std::function<void(sweep::CaseOutcome)>& sink) const
   int remaining = size_ - 1;
   std::vector<char> buf;
   while (remaining > 0) {
+    // Poll and sleep rather than block in MPI_Probe: OpenMPI's blocking calls spin, and this
+    // thread would take a core from rank 0's own workers (parallel efficiency 62% on 2 ranks).
     MPI_Status status;
-    MPI_Probe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
+    int pending = 0;
+    MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &pending, &status);
+    if (!pending) {
+      std::this_thread::sleep_for(std::chrono::microseconds(500));
+      continue;
+    }
     int count = 0;
     MPI_Get_count(&status, MPI_BYTE, &count);
     buf.resize(static_cast<std::size_t>(count) + 1);

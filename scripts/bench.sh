@@ -27,7 +27,7 @@ fi
 # ---- build ----
 cmake --preset default >/dev/null
 cmake --build build -j2 --target superblock superblock_std superblock_aero superblock_adaptive \
-  bench_engine_overhead bench_realtime bench_growth bench_estimator peer_check
+  superblock_mat bench_engine_overhead bench_realtime bench_growth bench_estimator bench_sweep peer_check
 bin=$root/build/bin
 
 # ---- Google Benchmark programs, one core ----
@@ -37,6 +37,11 @@ for b in bench_engine_overhead bench_realtime bench_estimator bench_growth; do
     --benchmark_out="$out/$b.json" --benchmark_out_format=json --benchmark_format=console \
     --benchmark_report_aggregates_only=false | grep -v '_mean\|_median\|_stddev\|_cv' || true
 done
+
+# ---- sweeps: 200-case Monte Carlo on 1 and 2 threads, 1 and 2 MPI ranks (every core, wall time) ----
+echo "== bench_sweep"
+"$bin/bench_sweep" --benchmark_repetitions=$reps --benchmark_out="$out/bench_sweep.json" \
+  --benchmark_out_format=json --benchmark_format=console | grep -v '_mean\|_median\|_stddev\|_cv' || true
 
 # ---- the CLI end to end: load, compile, simulate, write signals.csv and run.json ----
 flagship=diagrams/thesis/scenarios/adaptive_parameter_change.json
