@@ -155,8 +155,13 @@ void Compiler::allocate() {
     e.block = mb.block.get();
     e.index = f;
     const SampleTime& st = mb.sample_time;
-    e.period = st.isContinuous() ? 0 : st.isDiscrete() ? mb.period_ticks : -1;
-    e.offset = mb.offset_ticks;
+    e.rate = st.isContinuous() ? -1 : -2;
+    if (st.isDiscrete()) {
+      auto same = [&](const Model::Rate& r) { return r.period == mb.period_ticks && r.offset == mb.offset_ticks; };
+      auto it = std::find_if(m.rates_.begin(), m.rates_.end(), same);
+      e.rate = static_cast<int>(it - m.rates_.begin());
+      if (it == m.rates_.end()) m.rates_.push_back({mb.period_ticks, mb.offset_ticks});
+    }
     if (mb.view) continue;
     m.major_list_.push_back(e);
     if (st.isContinuous()) m.minor_list_.push_back(e);
@@ -165,6 +170,7 @@ void Compiler::allocate() {
       m.update_list_.push_back(e);
     if (mb.nx > 0) m.deriv_list_.push_back(e);
   }
+  m.rate_due_.assign(m.rates_.size(), 0);
 
   // Every named port, resolved to the signal behind it.
   for (const Node& n : nodes_) {

@@ -39,10 +39,16 @@ void Model::initialize() {
   }
 }
 
+void Model::markDueRates(std::int64_t tick) {
+  for (std::size_t r = 0; r < rates_.size(); ++r)
+    rate_due_[r] = tick >= rates_[r].offset && (tick - rates_[r].offset) % rates_[r].period == 0;
+}
+
 void Model::outputs(const StepContext& ctx) {
   if (ctx.major) {
+    markDueRates(ctx.tick);
     for (const PassEntry& e : major_list_) {
-      if (!e.due(ctx.tick)) continue;
+      if (!due(e, ctx.tick)) continue;
       current_ = e.index;
       e.block->output(ctx);
     }
@@ -55,8 +61,9 @@ void Model::outputs(const StepContext& ctx) {
 }
 
 void Model::updates(const StepContext& ctx) {
+  markDueRates(ctx.tick);
   for (const PassEntry& e : update_list_) {
-    if (!e.due(ctx.tick)) continue;
+    if (!due(e, ctx.tick)) continue;
     current_ = e.index;
     e.block->update(ctx);
   }

@@ -158,18 +158,22 @@ class Model {
   std::map<std::string, int> block_index_;
   std::vector<int> order_;
   // One entry of a pass: the block and when it is due, copied out of ModelBlock so that the step
-  // loop walks one flat array.
+  // loop walks one flat array. Discrete blocks share their (period, offset) rate: whether a rate
+  // hits is worked out once per step (rate_due_), not once per block.
   struct PassEntry {
     Block* block = nullptr;
-    int index = -1;               // into blocks_
-    std::int64_t period = 0;      // 0: every major step (Continuous); -1: tick 0 only (Constant)
-    std::int64_t offset = 0;
-    bool due(std::int64_t tick) const {
-      if (period == 0) return true;
-      if (period < 0) return tick == 0;
-      return tick >= offset && (tick - offset) % period == 0;
-    }
+    int index = -1;  // into blocks_
+    int rate = -1;   // -1: every major step (Continuous); -2: tick 0 only (Constant); else rates_
   };
+  struct Rate {
+    std::int64_t period = 1, offset = 0;
+  };
+  void markDueRates(std::int64_t tick);
+  bool due(const PassEntry& e, std::int64_t tick) const {
+    return e.rate == -1 || (e.rate == -2 ? tick == 0 : rate_due_[static_cast<std::size_t>(e.rate)] != 0);
+  }
+  std::vector<Rate> rates_;
+  std::vector<char> rate_due_;  // per rate, at the tick of the pass that runs
   std::vector<PassEntry> major_list_;   // order_ without views
   std::vector<PassEntry> minor_list_;   // Continuous blocks, in order, without views
   std::vector<PassEntry> update_list_;  // Discrete and Continuous blocks that need update(), in order
