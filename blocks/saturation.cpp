@@ -39,10 +39,14 @@ class Saturation final : public Block {
     const double* u = inData(0);
     double* y = outData(0);
     clipped_ = false;
+    // min(max()) is std::clamp's result for every input (NaN and -0 included), without branches:
+    // a rate limiter switches between its limits often enough to defeat branch prediction.
+    bool clipped = false;
     for (Eigen::Index i = 0; i < lower_.size(); ++i) {
-      y[i] = std::clamp(u[i], lower_(i), upper_(i));
-      clipped_ = clipped_ || y[i] != u[i];
+      y[i] = std::min(std::max(u[i], lower_(i)), upper_(i));
+      clipped |= y[i] != u[i];
     }
+    clipped_ = clipped;
   }
 
   void update(const StepContext&) override {

@@ -22,13 +22,23 @@ class Sum final : public Block, public NoUpdate {
 
   void inferWidths(Widths& w) override { broadcastWidths(w, where_); }
 
+  void initialize(const InitContext&) override {
+    if (sign_.size() != 2) return;
+    sign0_ = sign_[0], sign1_ = sign_[1];
+    u0_ = inData(0), u1_ = inData(1);
+  }
+
   void output(const StepContext&) override {
     double* y = outData(0);
     const int n = outputWidth(0), m = static_cast<int>(sign_.size());
     if (n == 1) {  // scalar signals, the common case: no width test per input
-      double acc = 0.0;
-      const double* sign = sign_.data();
-      for (int k = 0; k < m; ++k) acc += sign[k] * *inData(k);
+      double acc = 0.0;  // summed from 0.0 in input order, as below (same rounding, same -0)
+      if (m == 2) {
+        acc += sign0_ * *u0_;
+        acc += sign1_ * *u1_;
+      } else {
+        for (int k = 0; k < m; ++k) acc += sign_[k] * *inData(k);
+      }
       *y = acc;
       return;
     }
@@ -42,6 +52,9 @@ class Sum final : public Block, public NoUpdate {
  private:
   Location where_;
   std::vector<double> sign_;
+  double sign0_ = 0, sign1_ = 0;  // two inputs (error junctions): cached before t=0
+  const double* u0_ = nullptr;
+  const double* u1_ = nullptr;
 };
 
 }  // namespace

@@ -72,22 +72,17 @@ struct Loop {
       rate[s] = r + (stop ? -r : 0.0);
       if (dx) dx[kPos + s] = rate[s];
     }
-    CMap xa(x + kAir, 4);
-    MMap ym(y, 2);
-    ym.noalias() = C * xa;
-    for (int i = 0; i < 2; ++i) {
-      MMap o(ymeas + i, 1);
-      o.noalias() = aaC * CMap(x + kAA + i, 1);
-    }
+    // The products as the engine's kernels compute them (fixed-size airframe, scalar filters):
+    // the same arithmetic, so the signals agree bit for bit (tests/perf).
+    const Eigen::Map<const Eigen::Vector4d> xa(x + kAir);
+    Eigen::Map<Eigen::Vector2d>(y).noalias() = C.topLeftCorner<2, 4>().lazyProduct(xa);
+    for (int i = 0; i < 2; ++i) ymeas[i] = aaC(0, 0) * x[kAA + i];
     if (!dx) return;
-    MMap d(dx + kAir, 4);
-    d.noalias() = Eigen::Map<const RowMajor>(A, 4, 4) * xa;
-    d.noalias() += Eigen::Map<const RowMajor>(B, 4, 2) * CMap(x + kPos, 2);
-    for (int i = 0; i < 2; ++i) {
-      MMap di(dx + kAA + i, 1);
-      di.noalias() = aaA * CMap(x + kAA + i, 1);
-      di.noalias() += aaB * CMap(y + i, 1);
-    }
+    Eigen::Map<Eigen::Vector4d> d(dx + kAir);
+    d.noalias() = Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(A).lazyProduct(xa);
+    d.noalias() += Eigen::Map<const Eigen::Matrix<double, 4, 2, Eigen::RowMajor>>(B).lazyProduct(
+        Eigen::Map<const Eigen::Vector2d>(x + kPos));
+    for (int i = 0; i < 2; ++i) dx[kAA + i] = aaA(0, 0) * x[kAA + i] + aaB(0, 0) * y[i];
   }
 };
 

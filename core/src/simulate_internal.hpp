@@ -19,7 +19,7 @@ class Integrator {
   virtual void advance(double t, double h, std::int64_t tick) = 0;
   // Time of the last stage evaluated (to date a failure).
   double stageTime() const { return stage_t_; }
-  // The block whose stage output() ran last, -1 once the derivatives pass started (then
+  // The block whose stage output() threw, -1 if the derivatives pass threw (then
   // Model::currentBlock() names it).
   int stageBlock() const { return stage_block_; }
   // True when the integrator itself gave up (not a block).

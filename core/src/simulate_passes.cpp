@@ -44,35 +44,55 @@ void Model::markDueRates(std::int64_t tick) {
     rate_due_[r] = tick >= rates_[r].offset && (tick - rates_[r].offset) % rates_[r].period == 0;
 }
 
+// Each pass notes the block it is in only when that block throws (current_, for the error),
+// not with a store per call.
 void Model::outputs(const StepContext& ctx) {
-  if (ctx.major) {
-    markDueRates(ctx.tick);
-    for (const PassEntry& e : major_list_) {
-      if (!due(e, ctx.tick)) continue;
-      current_ = e.index;
-      e.block->output(ctx);
+  const PassEntry* at = nullptr;
+  try {
+    if (ctx.major) {
+      markDueRates(ctx.tick);
+      for (const PassEntry& e : major_list_) {
+        if (!due(e, ctx.tick)) continue;
+        at = &e;
+        e.block->output(ctx);
+      }
+    } else {
+      for (const PassEntry& e : minor_list_) {
+        at = &e;
+        e.block->output(ctx);
+      }
     }
-  } else {
-    for (const PassEntry& e : minor_list_) {
-      current_ = e.index;
-      e.block->output(ctx);
-    }
+  } catch (...) {
+    current_ = at ? at->index : -1;
+    throw;
   }
 }
 
 void Model::updates(const StepContext& ctx) {
   markDueRates(ctx.tick);
-  for (const PassEntry& e : update_list_) {
-    if (!due(e, ctx.tick)) continue;
-    current_ = e.index;
-    e.block->update(ctx);
+  const PassEntry* at = nullptr;
+  try {
+    for (const PassEntry& e : update_list_) {
+      if (!due(e, ctx.tick)) continue;
+      at = &e;
+      e.block->update(ctx);
+    }
+  } catch (...) {
+    current_ = at ? at->index : -1;
+    throw;
   }
 }
 
 void Model::derivatives(const StepContext& ctx) {
-  for (const PassEntry& e : deriv_list_) {
-    current_ = e.index;
-    e.block->derivatives(ctx);
+  const PassEntry* at = nullptr;
+  try {
+    for (const PassEntry& e : deriv_list_) {
+      at = &e;
+      e.block->derivatives(ctx);
+    }
+  } catch (...) {
+    current_ = at ? at->index : -1;
+    throw;
   }
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include <Eigen/Core>
 #include <boost/numeric/odeint/stepper/controlled_runge_kutta.hpp>
 #include <boost/numeric/odeint/stepper/euler.hpp>
 #include <boost/numeric/odeint/stepper/runge_kutta4.hpp>
@@ -19,6 +20,14 @@ namespace {
 
 namespace odeint = boost::numeric::odeint;
 using State = std::vector<double>;
+
+// Copies of the few states between odeint and the model: an Eigen assignment, not std::copy,
+// which calls libc's memmove, whose start-up cost dominated these ~10-element copies (11 % of the
+// flagship's time).
+void copyStates(const std::vector<double>& from, std::vector<double>& to) {
+  Eigen::Map<Eigen::VectorXd>(to.data(), static_cast<Eigen::Index>(to.size())) =
+      Eigen::Map<const Eigen::VectorXd>(from.data(), static_cast<Eigen::Index>(from.size()));
+}
 
 bool g_prune = true;
 
@@ -46,16 +55,19 @@ struct Stages {
   int* stage_block;
   void operator()(const State& x, State& dxdt, double t) const {
     *stage_t = t;
-    std::copy(x.begin(), x.end(), model->continuousStates().begin());
+    copyStates(x, model->continuousStates());
     const StepContext ctx{t, false, tick};
-    for (std::size_t k = 0; k < pass->block.size(); ++k) {
+    std::size_t k = 0;
+    try {  // the block is noted only when it throws, not with a store per call
+      for (; k < pass->block.size(); ++k) pass->block[k]->output(ctx);
+    } catch (...) {
       *stage_block = pass->index[k];
-      pass->block[k]->output(ctx);
+      throw;
     }
     *stage_block = -1;
     model->derivatives(ctx);
     const std::vector<double>& dx = model->stateDerivatives();
-    std::copy(dx.begin(), dx.end(), dxdt.begin());
+    copyStates(dx, dxdt);
   }
 };
 
@@ -65,9 +77,9 @@ class FixedStep final : public Integrator {
   explicit FixedStep(Model& m) : m_(m), pass_(m), xs_(m.continuousStates()) { stepper_.adjust_size(xs_); }
   void advance(double t, double h, std::int64_t tick) override {
     std::vector<double>& x = m_.continuousStates();
-    std::copy(x.begin(), x.end(), xs_.begin());
+    copyStates(x, xs_);
     stepper_.do_step(Stages{&m_, &pass_, tick, &stage_t_, &stage_block_}, xs_, t, h);
-    std::copy(xs_.begin(), xs_.end(), x.begin());
+    copyStates(xs_, x);
   }
 
  private:
@@ -96,7 +108,7 @@ class Dopri5 final : public Integrator {
 
   void advance(double t, double h, std::int64_t tick) override {
     std::vector<double>& x = m_.continuousStates();
-    std::copy(x.begin(), x.end(), xs_.begin());
+    copyStates(x, xs_);
     // Inputs held from discrete blocks and X may have changed at the major step: the FSAL
     // derivative of the previous interval is stale.
     stepper_.reset();
@@ -122,7 +134,7 @@ class Dopri5 final : public Integrator {
         }
       }
     }
-    std::copy(xs_.begin(), xs_.end(), x.begin());
+    copyStates(xs_, x);
   }
 
  private:

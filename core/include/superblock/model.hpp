@@ -145,7 +145,7 @@ class Model {
   void updates(const StepContext& ctx);
   // derivatives() of the blocks with continuous states.
   void derivatives(const StepContext& ctx);
-  // The block whose method ran last (to attribute an exception thrown by a pass); -1 before any.
+  // The block whose method threw out of the last pass (to attribute the exception); -1 if none.
   int currentBlock() const { return current_; }
 
  private:
