@@ -5,7 +5,7 @@
 namespace superblock::stdblocks {
 namespace {
 
-class Constant final : public Block, public NoUpdate {
+class Constant final : public Block, public Memoryless {
  public:
   explicit Constant(const Params& p) : value_(p.vector("value")) {
     if (value_.size() == 0) p.fail("value", "value is empty; give a number or a vector");

@@ -6,7 +6,7 @@
 namespace superblock::stdblocks {
 namespace {
 
-class Gain final : public Block, public NoUpdate {
+class Gain final : public Block, public Memoryless {
  public:
   explicit Gain(const Params& p) : K_(p.matrix("K")), where_(p.blockLocation()) {
     scalar_ = K_.rows() == 1 && K_.cols() == 1;

@@ -5,7 +5,7 @@
 namespace superblock::stdblocks {
 namespace {
 
-class Product final : public Block, public NoUpdate {
+class Product final : public Block, public Memoryless {
  public:
   explicit Product(const Params& p) : where_(p.blockLocation()) {
     const std::string& ops = p.string("ops");

@@ -7,7 +7,7 @@
 namespace superblock::stdblocks {
 namespace {
 
-class Sine final : public Block, public NoUpdate {
+class Sine final : public Block, public Memoryless {
  public:
   explicit Sine(const Params& p) {
     const int n = std::max(1, commonLength(p, {"amplitude", "frequency", "phase", "bias"}));

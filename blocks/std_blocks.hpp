@@ -11,6 +11,11 @@ namespace superblock::stdblocks {
 struct NoUpdate : StepHints {
   bool needsUpdate() const override { return false; }
 };
+// ... and those whose output() is moreover a function of the inputs and the time alone, so the
+// engine may compute it only when something reads it: class Sum final : public Block, public Memoryless.
+struct Memoryless : NoUpdate {
+  bool outputOnDemand() const override { return true; }
+};
 
 void registerConstant(Registry& registry);
 void registerStep(Registry& registry);

@@ -5,7 +5,7 @@
 namespace superblock::stdblocks {
 namespace {
 
-class Step final : public Block, public NoUpdate {
+class Step final : public Block, public Memoryless {
  public:
   explicit Step(const Params& p) : time_(p.scalar("time")) {
     const int n = std::max(1, commonLength(p, {"before", "after"}));

@@ -5,7 +5,7 @@
 namespace superblock::stdblocks {
 namespace {
 
-class Sum final : public Block, public NoUpdate {
+class Sum final : public Block, public Memoryless {
  public:
   explicit Sum(const Params& p) : where_(p.blockLocation()) {
     const std::string& signs = p.string("signs");

@@ -5,7 +5,7 @@
 namespace superblock::stdblocks {
 namespace {
 
-class Switch final : public Block, public NoUpdate {
+class Switch final : public Block, public Memoryless {
  public:
   explicit Switch(const Params& p) : threshold_(p.scalar("threshold")), where_(p.blockLocation()) {
     addInput("u1");

@@ -119,7 +119,7 @@ Eigen::MatrixXd readPoints(const Params& p) {
   return m;
 }
 
-class Table final : public Block, public NoUpdate {
+class Table final : public Block, public Memoryless {
  public:
   explicit Table(const Params& p) {
     const bool has_points = p.given("points"), has_file = p.given("file");

@@ -92,6 +92,7 @@ std::unique_ptr<Model> Compiler::run() {
   sortBlocks();
   allocate();
   planLogs();
+  scheduleOnDemand();
   return std::move(model_);
 }
 

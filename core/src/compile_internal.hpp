@@ -120,6 +120,8 @@ class Compiler {
   void concatParts(const Node& n, const StepHints& hints, std::vector<std::pair<int, int>>& parts) const;
   // compile_logs.cpp
   void planLogs();
+  // StepHints::outputOnDemand blocks run at the rate of their readers (compile_demand.cpp).
+  void scheduleOnDemand();
 
   const DiagramNode& root_;
   const Registry& registry_;

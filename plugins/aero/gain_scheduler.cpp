@@ -94,6 +94,8 @@ class GainScheduler final : public Block, public StepHints {
   }
 
   bool needsUpdate() const override { return false; }
+  // The cursor finds the segment of any tick (it moves both ways): a function of the time.
+  bool outputOnDemand() const override { return true; }
   // Steps take effect at major steps (below), so without ramps the output is the major step's
   // at every solver stage and the engine need not call it there.
   bool outputHeldBetweenMajorSteps() const override {

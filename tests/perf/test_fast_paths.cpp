@@ -6,6 +6,7 @@
 // for the StepHints plan (views for Demux, no update() calls for memoryless blocks, scheduler
 // outputs held at stages) against the plan that calls every block.
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include <gtest/gtest.h>
@@ -128,7 +129,7 @@ TEST(FiniteCheck, LocatesTheElementAndTheStep) {
 
 struct HintRuns {
   superblock::RunResult hinted, plain;
-  int views = 0, held = 0;
+  int views = 0, held = 0, on_demand = 0;
   std::size_t hinted_signals = 0, plain_signals = 0;
 };
 
@@ -140,8 +141,8 @@ HintRuns runHints(const nlohmann::json& doc, const std::filesystem::path& as_fil
   superblock::setStepHints(false);
   auto plain = superblock::compile(d, registry());
   superblock::setStepHints(true);
-  for (const auto& b : hinted->blocks()) h.views += b.view, h.held += b.held_at_stages;
-  for (const auto& b : plain->blocks()) EXPECT_FALSE(b.view || b.held_at_stages) << b.path;
+  for (const auto& b : hinted->blocks()) h.views += b.view, h.held += b.held_at_stages, h.on_demand += b.on_demand;
+  for (const auto& b : plain->blocks()) EXPECT_FALSE(b.view || b.held_at_stages || b.on_demand) << b.path;
   h.hinted_signals = hinted->signalBuffer().size();
   h.plain_signals = plain->signalBuffer().size();
   h.hinted = superblock::simulate(*hinted);
@@ -159,6 +160,7 @@ TEST_P(StepHintsPlan, FlagshipUnchanged) {
   // cmd_split and the H / surface splits are views; the A, B, H and limit schedulers step only.
   EXPECT_GE(h.views, 3);
   EXPECT_GE(h.held, 4);
+  EXPECT_GE(h.on_demand, 3);  // q_shape, H_fixed, H_select: read by the 10 ms CTRL and the logs only
   EXPECT_LT(h.hinted_signals, h.plain_signals);
 }
 
@@ -217,6 +219,39 @@ TEST(StepHintsViews, MuxOfOneSignalTwiceStillCopies) {
   const superblock::RunResult& r = h.hinted;
   for (std::size_t row = 0; row < r.rows(); ++row)
     EXPECT_EQ(r.samples[row * 3 + 2], r.samples[row * 3 + 1] + -2.0 * r.samples[row * 3 + 1]);
+}
+
+// On-demand major steps: a Gain read only by a 50 ms zero-order hold and a 50 ms log runs at that
+// rate; one also read every step (by an integrator) keeps running every step; both plans agree.
+TEST(StepHintsOnDemand, RunsAtTheRateOfItsReaders) {
+  using nlohmann::json;
+  const json doc = {
+      {"format", "superblock/1"}, {"name", "on_demand"},
+      {"simulation", {{"t_final", 6.0}, {"step", 0.01}, {"log_interval", 0.05}}},
+      {"blocks", {{{"id", "s"}, {"type", "Sine"}, {"params", {{"amplitude", 1.0}, {"frequency", 5.0}}}},
+                  {{"id", "slow"}, {"type", "Gain"}, {"params", {{"K", 2.0}}}},
+                  {{"id", "hold"}, {"type", "ZeroOrderHold"}, {"sample_time", 0.05}},
+                  {{"id", "fast"}, {"type", "Gain"}, {"params", {{"K", -1.0}}}},
+                  {{"id", "int"}, {"type", "Integrator"}},
+                  {{"id", "hold2"}, {"type", "ZeroOrderHold"}, {"sample_time", 0.05}}}},
+      {"connections", json::array({json::array({"s.y", "slow.u"}), json::array({"slow.y", "hold.u"}),
+                                   json::array({"s.y", "fast.u"}), json::array({"fast.y", "int.u"}),
+                                   json::array({"fast.y", "hold2.u"})})},
+      {"log", json::array({{{"signal", "hold.y"}}, {{"signal", "slow.y"}}, {{"signal", "int.y"}}, {{"signal", "hold2.y"}}})}};
+  const superblock::DiagramNode d = superblock::loadDiagram(doc, thesis() / "on_demand.json", registry(), {});
+  auto m = superblock::compile(d, registry());
+  EXPECT_TRUE(m->blocks()[m->findBlock("slow")].on_demand);
+  EXPECT_FALSE(m->blocks()[m->findBlock("fast")].on_demand);  // the integrator reads it every step
+  EXPECT_FALSE(m->blocks()[m->findBlock("s")].on_demand);     // fast reads it every step
+  const HintRuns h = runHints(doc, thesis() / "on_demand.json");
+  expectIdentical(h);
+  EXPECT_EQ(h.on_demand, 1);
+  // The logged values of the on-demand Gain are its exact values at the log ticks: 2 sin(5 t).
+  const superblock::RunResult& r = h.hinted;
+  for (std::size_t row = 0; row < r.rows(); ++row) {
+    const double t = r.samples[row * 5];
+    EXPECT_NEAR(r.samples[row * 5 + 2], 2.0 * std::sin(5.0 * t), 1e-12) << t;
+  }
 }
 
 // A non-finite value read through a view is reported at the block that computed it.

@@ -56,6 +56,7 @@ struct ModelBlock {
   // From StepHints (step_hints.hpp), fixed by compile():
   bool view = false;          // every output a slice of an input: never called in the step loop
   bool held_at_stages = false;  // output() not needed at solver stages
+  bool on_demand = false;       // major-step output() only at the rate of its readers
 
   // Whether the block's output()/update() run at major step `tick`.
   bool hits(std::int64_t tick) const {

@@ -31,6 +31,12 @@ class StepHints {
   }
   // update() does nothing for this instance: it is left out of the update pass.
   virtual bool needsUpdate() const { return true; }
+  // output() is a function of the inputs and the time alone (no memory, no side effects; a
+  // block without states whose update() does nothing). At major steps the engine then calls it
+  // only at the steps at which something reads it: a block that runs every step, a discrete
+  // block at its hits, a log row, a root outport. Honoured for Continuous blocks whose readers
+  // all run at one rate (e.g. a command shaping chain that only feeds a 10 ms controller).
+  virtual bool outputOnDemand() const { return false; }
   // The outputs computed at a major step hold until the next one (they depend on the tick, not on
   // the stage time or the states): output() is not called at solver stages.
   virtual bool outputHeldBetweenMajorSteps() const { return false; }
