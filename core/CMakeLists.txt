@@ -10,6 +10,9 @@ target_link_libraries(superblock_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Qt6::Core
   PRIVATE Boost::headers muparser::muparser)
 target_link_libraries(superblock_core PRIVATE ${CMAKE_DL_LIBS})
+# Calls inside the library go direct, not through the PLT (GCC's default allows interposing
+# every exported function; clang's does not).
+target_compile_options(superblock_core PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)
 target_compile_definitions(superblock_core PRIVATE
   SUPERBLOCK_PLUGIN_RELDIR="${SUPERBLOCK_PLUGIN_RELDIR}")
 install(TARGETS superblock_core EXPORT SuperblockTargets

@@ -52,12 +52,13 @@ void Session::receive(const std::function<void(sweep::CaseOutcome)>& sink) const
   std::vector<char> buf;
   while (remaining > 0) {
     // Poll and sleep rather than block in MPI_Probe: OpenMPI's blocking calls spin, and this
-    // thread would take a core from rank 0's own workers (parallel efficiency 62% on 2 ranks).
+    // thread would take a core from rank 0's own workers (parallel efficiency 62% on 2 ranks). A
+    // row waits at most 5 ms; a case takes about 10 ms.
     MPI_Status status;
     int pending = 0;
     MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &pending, &status);
     if (!pending) {
-      std::this_thread::sleep_for(std::chrono::microseconds(500));
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
       continue;
     }
     int count = 0;

@@ -109,11 +109,24 @@ void Compiler::allocate() {
     }
     for (int out : mb.outputs) m.signal_list_[out].view = true;  // its producers are named instead
   }
-  std::size_t nsig = 0;
+  // Storage order: first every signal some block may write at any major step (a Continuous or
+  // Constant writer, also one placed inside a concatenation), then those only discrete blocks
+  // write, which change at their hits only -- so the finiteness check of the steps between hits
+  // reads the first part alone (Model::everyStepSignals()).
+  std::function<int(int)> rootOf = [&](int sig) { return within[sig].first < 0 ? sig : rootOf(within[sig].first); };
+  std::vector<char> every_step(nsignals, 0);
   for (int sig = 0; sig < nsignals; ++sig) {
-    if (within[sig].first >= 0) continue;
-    m.signal_list_[sig].offset = nsig;
-    nsig += static_cast<std::size_t>(m.signal_list_[sig].width);
+    const ModelBlock& writer = m.blocks_[m.signal_list_[sig].block];
+    if (!writer.view && !writer.sample_time.isDiscrete()) every_step[rootOf(sig)] = 1;
+  }
+  std::size_t nsig = 0;
+  for (int pass = 1; pass >= 0; --pass) {
+    for (int sig = 0; sig < nsignals; ++sig) {
+      if (within[sig].first >= 0 || every_step[sig] != pass) continue;
+      m.signal_list_[sig].offset = nsig;
+      nsig += static_cast<std::size_t>(m.signal_list_[sig].width);
+    }
+    if (pass == 1) m.every_step_signals_ = nsig;
   }
   std::vector<char> placed(nsignals, 0);
   std::function<std::size_t(int)> place = [&](int sig) -> std::size_t {

@@ -38,9 +38,11 @@ std::optional<Error> checkFinite(const Model& m, double t) {
   const std::vector<double>& s = m.signalBuffer();
   // Fast path, every major step: x * 0 is 0 for every finite x and NaN for Inf and NaN, so one
   // vectorised sum (Eigen's redux; allFinite() is not vectorised) tells whether all are finite. The
-  // element is located only on failure.
-  const Eigen::Map<const Eigen::ArrayXd> all(s.data(), static_cast<Eigen::Index>(s.size()));
-  if ((all * 0.0).sum() == 0.0) return std::nullopt;
+  // element is located only on failure. Between hits of the discrete rates only the signals
+  // written at every step can have changed.
+  const std::size_t n = m.rateHit() ? s.size() : m.everyStepSignals();
+  const Eigen::Map<const Eigen::ArrayXd> written(s.data(), static_cast<Eigen::Index>(n));
+  if ((written * 0.0).sum() == 0.0) return std::nullopt;
   std::size_t bad = 0;
   for (; bad < s.size(); ++bad)
     if (!std::isfinite(s[bad])) break;

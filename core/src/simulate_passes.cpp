@@ -40,8 +40,11 @@ void Model::initialize() {
 }
 
 void Model::markDueRates(std::int64_t tick) {
-  for (std::size_t r = 0; r < rates_.size(); ++r)
+  rate_hit_ = tick == 0;
+  for (std::size_t r = 0; r < rates_.size(); ++r) {
     rate_due_[r] = tick >= rates_[r].offset && (tick - rates_[r].offset) % rates_[r].period == 0;
+    rate_hit_ = rate_hit_ || rate_due_[r];
+  }
 }
 
 // Each pass notes the block it is in only when that block throws (current_, for the error),

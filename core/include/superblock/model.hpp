@@ -132,6 +132,11 @@ class Model {
   const std::vector<double>& discreteStates() const { return xd_; }
 
   const std::vector<LogColumn>& logColumns() const { return log_columns_; }
+  // The signals some block may write at every major step come first in the signal buffer:
+  // [0, everyStepSignals()); the rest are written by discrete blocks, at their hits only.
+  std::size_t everyStepSignals() const { return every_step_signals_; }
+  // Whether some discrete rate hit at the tick of the last major output pass.
+  bool rateHit() const { return rate_hit_; }
 
   // ---- execution passes (used by simulate(); also by linearization and trimming) ----
   // Zero all storage, then Block::initialize() every block in order. A throwing block is reported
@@ -175,6 +180,8 @@ class Model {
   }
   std::vector<Rate> rates_;
   std::vector<char> rate_due_;  // per rate, at the tick of the pass that runs
+  bool rate_hit_ = true;
+  std::size_t every_step_signals_ = 0;
   std::vector<PassEntry> major_list_;   // order_ without views
   std::vector<PassEntry> minor_list_;   // Continuous blocks, in order, without views
   std::vector<PassEntry> update_list_;  // Discrete and Continuous blocks that need update(), in order
