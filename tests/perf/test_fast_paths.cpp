@@ -254,6 +254,37 @@ TEST(StepHintsOnDemand, RunsAtTheRateOfItsReaders) {
   }
 }
 
+// Between discrete hits only the every-step signals are checked: an overflow in a discrete block
+// is found at its hit, one in a continuous block at its step -- also when that block writes into
+// the storage of a discrete Mux (a concatenation view).
+TEST(FiniteCheck, EveryStepAndDiscreteSignalsAreCheckedWhenWritten) {
+  using nlohmann::json;
+  auto run = [](const json& blocks, const json& conns) {
+    const json doc = {{"format", "superblock/1"}, {"name", "overflow_rates"},
+                      {"simulation", {{"t_final", 1.0}, {"step", 0.001}}},
+                      {"blocks", blocks}, {"connections", conns},
+                      {"log", json::array({{{"signal", "out.y"}}})}};
+    const superblock::DiagramNode d = superblock::loadDiagram(doc, thesis() / "overflow_rates.json", registry(), {});
+    auto m = superblock::compile(d, registry());
+    return superblock::simulate(*m);
+  };
+  const json step = {{"id", "s"}, {"type", "Step"}, {"params", {{"time", 0.0133}, {"before", 0.0}, {"after", 1e308}}}};
+  // discrete Gain at 10 ms: Inf at its first hit after the step, t = 0.02
+  const superblock::RunResult a = run(
+      json::array({step, {{"id", "out"}, {"type", "Gain"}, {"sample_time", 0.01}, {"params", {{"K", 10.0}}}}}),
+      json::array({json::array({"s.y", "out.u"})}));
+  ASSERT_TRUE(a.error.has_value());
+  EXPECT_NE(a.error->message().find("block 'out' (Gain) is Inf at t=0.02 s"), std::string::npos) << a.error->message();
+  // continuous Gain feeding a 10 ms Mux that holds its output: Inf at t = 0.014, its first step after the change
+  const superblock::RunResult b = run(
+      json::array({step, {{"id", "g"}, {"type", "Gain"}, {"params", {{"K", 10.0}}}},
+                   {{"id", "c"}, {"type", "Constant"}, {"params", {{"value", 1.0}}}},
+                   {{"id", "out"}, {"type", "Mux"}, {"sample_time", 0.01}, {"params", {{"widths", {1, 1}}}}}}),
+      json::array({json::array({"s.y", "g.u"}), json::array({"g.y", "out.u1"}), json::array({"c.y", "out.u2"})}));
+  ASSERT_TRUE(b.error.has_value());
+  EXPECT_NE(b.error->message().find("block 'g' (Gain) is Inf at t=0.014 s"), std::string::npos) << b.error->message();
+}
+
 // A non-finite value read through a view is reported at the block that computed it.
 TEST(StepHintsViews, NonFiniteIsNamedAtTheProducerNotTheView) {
   using nlohmann::json;
