@@ -47,56 +47,47 @@ void Model::markDueRates(std::int64_t tick) {
   }
 }
 
-// Each pass notes the block it is in only when that block throws (current_, for the error),
-// not with a store per call.
-void Model::outputs(const StepContext& ctx) {
-  const PassEntry* at = nullptr;
+namespace {
+
+// Runs call(entry) for the entries of a pass that are due. The pass notes the block it is in only
+// when that block throws (current, for the error), not with a store per call.
+template <class List, class Due, class Call>
+void walk(const List& list, int& current, Due&& due, Call&& call) {
+  const auto* at = list.data();
   try {
-    if (ctx.major) {
-      markDueRates(ctx.tick);
-      for (const PassEntry& e : major_list_) {
-        if (!due(e, ctx.tick)) continue;
-        at = &e;
-        e.block->output(ctx);
-      }
-    } else {
-      for (const PassEntry& e : minor_list_) {
-        at = &e;
-        e.block->output(ctx);
-      }
+    for (const auto& e : list) {
+      if (!due(e)) continue;
+      at = &e;
+      call(e);
     }
   } catch (...) {
-    current_ = at ? at->index : -1;
+    current = at->index;
     throw;
+  }
+}
+
+}  // namespace
+
+void Model::outputs(const StepContext& ctx) {
+  if (ctx.major) {
+    markDueRates(ctx.tick);
+    walk(major_list_, current_, [&](const PassEntry& e) { return due(e, ctx.tick); },
+         [&](const PassEntry& e) { e.block->output(ctx); });
+  } else {
+    walk(minor_list_, current_, [](const PassEntry&) { return true; },
+         [&](const PassEntry& e) { e.block->output(ctx); });
   }
 }
 
 void Model::updates(const StepContext& ctx) {
   markDueRates(ctx.tick);
-  const PassEntry* at = nullptr;
-  try {
-    for (const PassEntry& e : update_list_) {
-      if (!due(e, ctx.tick)) continue;
-      at = &e;
-      e.block->update(ctx);
-    }
-  } catch (...) {
-    current_ = at ? at->index : -1;
-    throw;
-  }
+  walk(update_list_, current_, [&](const PassEntry& e) { return due(e, ctx.tick); },
+       [&](const PassEntry& e) { e.block->update(ctx); });
 }
 
 void Model::derivatives(const StepContext& ctx) {
-  const PassEntry* at = nullptr;
-  try {
-    for (const PassEntry& e : deriv_list_) {
-      at = &e;
-      e.block->derivatives(ctx);
-    }
-  } catch (...) {
-    current_ = at ? at->index : -1;
-    throw;
-  }
+  walk(deriv_list_, current_, [](const PassEntry&) { return true; },
+       [&](const PassEntry& e) { e.block->derivatives(ctx); });
 }
 
 }  // namespace superblock
