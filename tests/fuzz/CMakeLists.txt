@@ -12,6 +12,7 @@ endif()
 foreach(target fuzz_diagram fuzz_table)
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE superblock_core)
+  target_include_directories(${target} PRIVATE "${PROJECT_SOURCE_DIR}/tests/support")  # build_registry.hpp
   target_compile_options(${target} PRIVATE -fsanitize=fuzzer)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
   target_compile_definitions(${target} PRIVATE

@@ -1,48 +1,78 @@
-// Shared by the libFuzzer targets: the plugins of the fuzz build, and a private scratch folder whose
-// entries link to diagrams/thesis, so that inputs written there resolve the thesis' relative
-// includes and data files (the seed corpus is the thesis and example diagrams).
+// Shared by the libFuzzer targets: the plugins of the fuzz build (testsupport::buildRegistry(), the
+// same registry as the tests and benchmarks), and a private scratch folder for the inputs whose
+// entries link to the seeds' own folders, so that an input written there resolves the relative
+// includes and data files of the seed it came from (the seed corpus is the thesis, the example
+// diagrams and the test data). The folder is in /dev/shm when there is one (the input is written
+// there at every execution) and is removed when the fuzzer exits normally.
 #pragma once
 
+#include <cerrno>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <string>
+
+#include <fcntl.h>
 #include <unistd.h>
 
-#include "superblock/plugin_loader.hpp"
-#include "superblock/registry.hpp"
+#include "build_registry.hpp"
 
 namespace fuzz_support {
 
-inline const superblock::Registry& registry() {
-  static superblock::Registry* r = [] {
-    auto* reg = new superblock::Registry();
-    const std::filesystem::path dir = SUPERBLOCK_PLUGIN_DIR;
-    for (const char* lib : {"libsuperblock_std.so", "libsuperblock_aero.so", "libsuperblock_adaptive.so"})
-      superblock::loadPlugin(*reg, dir / lib);
-    return reg;
-  }();
-  return *r;
-}
+inline const superblock::Registry& registry() { return testsupport::buildRegistry(); }
 
+// The folder the inputs are written to: <root>/in. Both <root> and <root>/in link to every entry
+// of diagrams/thesis and tests/loader/data, and "aux" to tests/data/invalid/aux, so that the seeds
+// resolve their includes, bases and data files: "ctrl.json", "data/afti_f16.json", "aux/good.csv",
+// "sub/ctrl.json", and the scenarios' "../closed_loop.json".
 inline const std::filesystem::path& scratch() {
-  static const std::filesystem::path dir = [] {
-    namespace fs = std::filesystem;
-    const fs::path d = fs::temp_directory_path() / ("superblock-fuzz-" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    const fs::path thesis = fs::path(SUPERBLOCK_SOURCE_DIR) / "diagrams" / "thesis";
-    for (const auto& e : fs::directory_iterator(thesis)) {
+  namespace fs = std::filesystem;
+  static const fs::path root = [] {
+    std::error_code ec;
+    const fs::path base = fs::is_directory("/dev/shm", ec) ? fs::path("/dev/shm") : fs::temp_directory_path();
+    return base / ("superblock-fuzz-" + std::to_string(::getpid()));
+  }();
+  static const fs::path dir = [] {
+    const fs::path src = SUPERBLOCK_SOURCE_DIR;
+    const fs::path in = root / "in";
+    fs::create_directories(in);
+    for (const fs::path& d : {root, in}) {
       std::error_code ec;
-      fs::create_symlink(e.path(), d / e.path().filename(), ec);
+      for (const fs::path& from : {src / "diagrams" / "thesis", src / "tests" / "loader" / "data"})
+        for (const auto& e : fs::directory_iterator(from)) fs::create_symlink(e.path(), d / e.path().filename(), ec);
+      fs::create_symlink(src / "tests" / "data" / "invalid" / "aux", d / "aux", ec);
     }
-    return d;
+    std::atexit([] {
+      std::error_code ec;
+      fs::remove_all(root, ec);  // the links, not what they point to
+    });
+    return in;
   }();
   return dir;
 }
 
+// Writes the input to scratch()/name with plain syscalls (an ofstream costs more than the write).
 inline std::filesystem::path write(const std::string& name, const std::uint8_t* data, std::size_t size) {
-  const auto path = scratch() / name;
-  std::ofstream(path, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(data),
-                                                                static_cast<std::streamsize>(size));
+  static std::string last_name;
+  static std::filesystem::path path;
+  if (name != last_name) {
+    last_name = name;
+    path = scratch() / name;
+  }
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
+  bool ok = fd >= 0;
+  for (std::size_t done = 0; ok && done < size;) {
+    const ssize_t n = ::write(fd, data + done, size - done);
+    if (n < 0 && errno == EINTR) continue;
+    ok = n > 0;
+    if (ok) done += static_cast<std::size_t>(n);
+  }
+  if (fd >= 0 && ::close(fd) != 0) ok = false;
+  if (!ok) {
+    std::perror(("fuzz_support::write " + path.string()).c_str());
+    std::abort();  // not a finding of the code under test: the harness cannot work
+  }
   return path;
 }
 
