@@ -4,7 +4,10 @@
 # Configures and builds build-fuzz (SUPERBLOCK_FUZZ=ON, engine and plugins instrumented), seeds
 # each target from diagrams/ and tests/data/ (plus the loader test data), runs it, and prints the
 # executions, the rate and the findings (crash-/leak-/timeout-/oom- files in build-fuzz/findings/).
+# Each run is also appended to build-fuzz/fuzz-history.txt (the corpus is reused, so the totals add up).
 # Exit status 1 if any target found something. JOBS (default 2) sets the build parallelism.
+# ASAN_OPTIONS defaults to malloc_context_size=0 (no allocation stacks: the same checks, faster);
+# reproduce a finding with full stacks by running the target on the file without it.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 secs=${1:-600}
@@ -25,12 +28,23 @@ cmake --build "$build" -j"${JOBS:-2}" --target "${targets[@]}"
 
 seed() {  # seed files of a target, one per line
   case "$1" in
-    fuzz_diagram) find diagrams tests/data tests/loader/data -name '*.json' ;;
+    fuzz_diagram) find diagrams tests/data tests/loader/data -name '*.json' -not -name superblock.schema.json ;;
     fuzz_table) find diagrams tests/data -name '*.csv' ;;
   esac
 }
 
+options() {  # libFuzzer options of a target
+  case "$1" in
+    # Diagrams: 16 kB is twice the largest seed. Fast inputs get more of the time (a mutation of
+    # the thesis' closed loop costs ~60 ms, a broken file well under 1 ms).
+    fuzz_diagram) echo -max_len=16384 -entropic_scale_per_exec_time=1 ;;
+    # Tables: a few hundred rows; the reader is line by line.
+    fuzz_table) echo -max_len=8192 ;;
+  esac
+}
+
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+export ASAN_OPTIONS=${ASAN_OPTIONS:-malloc_context_size=0}
 status=0
 summary=""
 for t in "${targets[@]}"; do
@@ -43,8 +57,9 @@ for t in "${targets[@]}"; do
   log="$build/$t.log"
   echo "== $t: ${secs}s, seeds $(ls "$seeds" | wc -l), corpus $(ls "$corpus" | wc -l)"
   set +e
-  "$build/bin/$t" "$corpus" "$seeds" "${dict[@]}" -max_total_time="$secs" -print_final_stats=1 \
-    -artifact_prefix="$findings/" -timeout=10 -rss_limit_mb=2048 -max_len=65536 >"$log" 2>&1
+  # shellcheck disable=SC2046
+  "$build/bin/$t" "$corpus" "$seeds" "${dict[@]}" $(options "$t") -max_total_time="$secs" \
+    -print_final_stats=1 -artifact_prefix="$findings/" -timeout=10 -rss_limit_mb=2048 >"$log" 2>&1
   rc=$?
   set -e
   execs=$(grep -oE 'stat::number_of_executed_units: *[0-9]+' "$log" | awk '{print $2}' | tail -1)
@@ -52,6 +67,7 @@ for t in "${targets[@]}"; do
   found=$(find "$findings" -type f \( -name 'crash-*' -o -name 'leak-*' -o -name 'timeout-*' -o -name 'oom-*' \) | wc -l)
   line="$t: ${execs:-?} executions, ${rate:-?} exec/s, $found finding(s), corpus $(ls "$corpus" | wc -l), exit $rc"
   echo "$line"
+  echo "$(date -u +%FT%TZ) ${secs}s $line" >>"$build/fuzz-history.txt"
   [ "$rc" -eq 0 ] || { status=1; grep -m5 -E 'ERROR|SUMMARY|Test unit written' "$log" || true; }
   [ "$found" -eq 0 ] || status=1
   summary+="$line"$'\n'
