@@ -8,6 +8,7 @@
 # Exit status 1 if any target found something. JOBS (default 2) sets the build parallelism.
 # ASAN_OPTIONS defaults to malloc_context_size=0 (no allocation stacks: the same checks, faster);
 # reproduce a finding with full stacks by running the target on the file without it.
+# FUZZ_TIMEOUT (default 10 s) is libFuzzer's -timeout: a unit running longer is a finding.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 secs=${1:-600}
@@ -43,6 +44,12 @@ options() {  # libFuzzer options of a target
   esac
 }
 
+# Scratch folders of fuzzers that died (a finding ends the process before its exit handler).
+for d in /dev/shm/superblock-fuzz-* "${TMPDIR:-/tmp}"/superblock-fuzz-*; do
+  [ -d "$d" ] || continue
+  kill -0 "${d##*-}" 2>/dev/null || rm -rf "$d"  # links only: rm does not follow them
+done
+
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 export ASAN_OPTIONS=${ASAN_OPTIONS:-malloc_context_size=0}
 status=0
@@ -59,7 +66,7 @@ for t in "${targets[@]}"; do
   set +e
   # shellcheck disable=SC2046
   "$build/bin/$t" "$corpus" "$seeds" "${dict[@]}" $(options "$t") -max_total_time="$secs" \
-    -print_final_stats=1 -artifact_prefix="$findings/" -timeout=10 -rss_limit_mb=2048 >"$log" 2>&1
+    -print_final_stats=1 -artifact_prefix="$findings/" -timeout="${FUZZ_TIMEOUT:-10}" -rss_limit_mb=2048 >"$log" 2>&1
   rc=$?
   set -e
   execs=$(grep -oE 'stat::number_of_executed_units: *[0-9]+' "$log" | awk '{print $2}' | tail -1)
