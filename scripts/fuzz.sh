@@ -37,7 +37,7 @@ seed() {  # seed files of a target, one per line
 options() {  # libFuzzer options of a target
   case "$1" in
     # Diagrams: 16 kB is twice the largest seed. Fast inputs get more of the time (a mutation of
-    # the thesis' closed loop costs ~60 ms, a broken file well under 1 ms).
+    # the thesis' closed loop costs ~40 ms, a broken file well under 1 ms).
     fuzz_diagram) echo -max_len=16384 -entropic_scale_per_exec_time=1 ;;
     # Tables: a few hundred rows; the reader is line by line.
     fuzz_table) echo -max_len=8192 ;;
