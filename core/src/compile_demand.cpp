@@ -6,7 +6,6 @@
 // or a view passes its own demand on. A block whose readers all run at one rate gets that rate
 // in the major pass (the rate's first tick included, so its value is fresh whenever it is read);
 // any other mix keeps it at every step.
-#include <algorithm>
 #include <functional>
 #include <optional>
 
@@ -79,10 +78,7 @@ void Compiler::scheduleOnDemand() {
     if (!eligible[e.index]) continue;
     const Demand d = demand(e.index);
     if (d.always) continue;
-    auto same = [&](const Model::Rate& r) { return r.period == d.period && r.offset == d.offset; };
-    auto it = std::find_if(m.rates_.begin(), m.rates_.end(), same);
-    e.rate = static_cast<int>(it - m.rates_.begin());
-    if (it == m.rates_.end()) m.rates_.push_back({d.period, d.offset});
+    e.rate = rateIndex(d.period, d.offset);
     m.blocks_[e.index].on_demand = true;
   }
   m.rate_due_.assign(m.rates_.size(), 0);

@@ -122,6 +122,8 @@ class Compiler {
   void planLogs();
   // StepHints::outputOnDemand blocks run at the rate of their readers (compile_demand.cpp).
   void scheduleOnDemand();
+  // Index of the discrete rate (period, offset) in Model::rates_, added when new.
+  int rateIndex(std::int64_t period, std::int64_t offset);
 
   const DiagramNode& root_;
   const Registry& registry_;

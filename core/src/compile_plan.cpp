@@ -169,12 +169,7 @@ void Compiler::allocate() {
     e.index = f;
     const SampleTime& st = mb.sample_time;
     e.rate = st.isContinuous() ? -1 : -2;
-    if (st.isDiscrete()) {
-      auto same = [&](const Model::Rate& r) { return r.period == mb.period_ticks && r.offset == mb.offset_ticks; };
-      auto it = std::find_if(m.rates_.begin(), m.rates_.end(), same);
-      e.rate = static_cast<int>(it - m.rates_.begin());
-      if (it == m.rates_.end()) m.rates_.push_back({mb.period_ticks, mb.offset_ticks});
-    }
+    if (st.isDiscrete()) e.rate = rateIndex(mb.period_ticks, mb.offset_ticks);
     if (mb.view) continue;
     m.major_list_.push_back(e);
     if (st.isContinuous()) m.minor_list_.push_back(e);
@@ -194,6 +189,15 @@ void Compiler::allocate() {
       m.signal_index_.emplace(n.path + "." + n.in_names[p],
                               out_slots_[in_slots_[n.in_base + p].source].signal);
   }
+}
+
+int Compiler::rateIndex(std::int64_t period, std::int64_t offset) {
+  std::vector<Model::Rate>& rates = model_->rates_;
+  auto it = std::find_if(rates.begin(), rates.end(),
+                         [&](const Model::Rate& r) { return r.period == period && r.offset == offset; });
+  if (it != rates.end()) return static_cast<int>(it - rates.begin());
+  rates.push_back({period, offset});
+  return static_cast<int>(rates.size()) - 1;
 }
 
 void Compiler::concatParts(const Node& n, const StepHints& hints,
