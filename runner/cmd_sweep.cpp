@@ -5,6 +5,7 @@
 #include <deque>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <iostream>
 #include <thread>
 
@@ -112,80 +113,119 @@ int sweepCommand(const QStringList& args) {
                                              : fs::path("out") / file.stem();
     const SignalFormat format =
         parser.isSet("format") ? parseSignalFormat(parser.value("format").toStdString()) : SignalFormat::Csv;
-    session = mpi::Session::start();
-    const bool root = session->rank() == 0;
-    const unsigned threads = threadOption(parser, session->active());
-
     const sweep::SweepSpec spec = sweep::loadSweep(file);
     Registry registry;
-    loadAllPlugins(registry, parser);
-    const sweep::Layout layout = sweep::Layout::probe(spec, registry);
+    loadAllPlugins(registry, parser);  // on this thread: the plugins' Qt objects belong to it
+    const unsigned threads = threadOption(parser, mpi::launched());
     const std::size_t total = sweep::caseCount(spec);
     const fs::path results = out / "results.csv";
 
+    sweep::Layout layout;
     std::uint64_t first = 0;
     sweep::ResumePoint resume;
-    if (root) {
-      std::error_code ec;
-      fs::create_directories(out, ec);
-      if (!fs::is_directory(out))
-        throw Error(ErrorCode::Io, {out.string(), "", "", -1.0}, "cannot create the output folder " + out.string());
-      if (parser.isSet("resume")) {
-        if (fs::exists(out / "manifest.json")) {
-          std::ifstream in(out / "manifest.json");
-          const nlohmann::json old = nlohmann::json::parse(in, nullptr, false);
-          if (!old.is_object() || old.value("/sweep/hash"_json_pointer, std::string()) != spec.hash ||
-              old.value("/diagram/hash"_json_pointer, std::string()) != layout.diagram_hash)
-            throw Error(ErrorCode::Usage, {(out / "manifest.json").string(), "/sweep/hash", "", -1.0},
-                        "the sweep file or its diagram changed since " + out.string() +
-                            " was written; expected the same sweep to --resume (or run it afresh without --resume)");
-        }
-        resume = sweep::resumeResults(results, layout);
-        first = resume.done;
-      }
-      std::vector<std::string> command_line;
-      for (const QString& a : args) command_line.push_back(a.toStdString());
-      writeText(out / "manifest.json",
-                sweep::manifest(spec, layout, registry, command_line, threads, session->size()).dump(2) + "\n");
-    }
-    session->broadcast(first);
-
     std::vector<std::size_t> mine;
-    for (std::size_t k = first; k < total; ++k)
-      if (static_cast<int>((k - first) % static_cast<std::size_t>(session->size())) == session->rank())
-        mine.push_back(k);
+    std::unique_ptr<sweep::ResultsWriter> writer;
+    std::unique_ptr<SweepProgress> progress;
+    std::atomic<std::size_t> failures{0};
+    Outbox box;  // ranks > 0: the local outcomes, sent by this thread
     auto run = [&](std::size_t k) { return sweep::runCase(spec, layout, registry, k, out, format); };
+    auto record = [&](sweep::CaseOutcome o) {
+      if (o.failed) ++failures;
+      const bool failed = o.failed;
+      writer->submit(std::move(o));
+      progress->caseDone(failed);
+    };
 
-    if (!root) {
-      Outbox box;
-      std::jthread workers([&] {
+    // Everything before the first case: the probe, and on rank 0 the output folder, the resume
+    // point and the manifest. `session` is null when run before MPI_Init (no resume: first = 0).
+    auto prepare = [&](mpi::Placement at, const mpi::Session* session) {
+      layout = sweep::Layout::probe(spec, registry);
+      if (at.rank == 0) {
+        std::error_code ec;
+        fs::create_directories(out, ec);
+        if (!fs::is_directory(out))
+          throw Error(ErrorCode::Io, {out.string(), "", "", -1.0}, "cannot create the output folder " + out.string());
+        if (parser.isSet("resume")) {
+          if (fs::exists(out / "manifest.json")) {
+            std::ifstream in(out / "manifest.json");
+            const nlohmann::json old = nlohmann::json::parse(in, nullptr, false);
+            if (!old.is_object() || old.value("/sweep/hash"_json_pointer, std::string()) != spec.hash ||
+                old.value("/diagram/hash"_json_pointer, std::string()) != layout.diagram_hash)
+              throw Error(ErrorCode::Usage, {(out / "manifest.json").string(), "/sweep/hash", "", -1.0},
+                          "the sweep file or its diagram changed since " + out.string() +
+                              " was written; expected the same sweep to --resume (or run it afresh without --resume)");
+          }
+          resume = sweep::resumeResults(results, layout);
+          first = resume.done;
+        }
+        std::vector<std::string> command_line;
+        for (const QString& a : args) command_line.push_back(a.toStdString());
+        writeText(out / "manifest.json",
+                  sweep::manifest(spec, layout, registry, command_line, threads, at.size).dump(2) + "\n");
+      }
+      if (session) session->broadcast(first);
+      for (std::size_t k = first; k < total; ++k)
+        if (static_cast<int>((k - first) % static_cast<std::size_t>(at.size)) == at.rank) mine.push_back(k);
+      if (at.rank == 0) {
+        writer = std::make_unique<sweep::ResultsWriter>(results, layout.headerLine(), first, resume.header);
+        progress = std::make_unique<SweepProgress>(total, first, resume.failures, parser.isSet("quiet"));
+        failures = resume.failures;
+      }
+    };
+    auto work = [&](bool root) {
+      if (root) {
+        runPool(mine, threads, [&](std::size_t k) { record(run(k)); });
+      } else {
         runPool(mine, threads, [&](std::size_t k) { box.push(run(k)); });
         box.close();
+      }
+    };
+
+    // MPI_Init waits some 55 ms on mpirun's daemon. Without --resume a rank knows its cases from
+    // the launcher's environment, so it prepares and starts them meanwhile (issue 6: that wait is
+    // a fixed cost the ranks cannot share).
+    const std::optional<mpi::Placement> early = parser.isSet("resume") ? std::nullopt : mpi::placement();
+    std::promise<void> prepared;
+    std::jthread workers;
+    if (early) {
+      workers = std::jthread([&, at = *early] {
+        try {
+          prepare(at, nullptr);
+        } catch (...) {
+          prepared.set_exception(std::current_exception());
+          return;
+        }
+        prepared.set_value();
+        work(at.rank == 0);
       });
+    }
+    session = mpi::Session::start();
+    const bool root = session->rank() == 0;
+    if (early) {
+      prepared.get_future().get();  // rethrows what prepare() threw
+      if (early->rank != session->rank() || early->size != session->size())
+        throw Error(ErrorCode::Internal, {}, "the launcher's environment placed this process at rank " +
+                                                 std::to_string(early->rank) + " of " + std::to_string(early->size) +
+                                                 ", MPI at rank " + std::to_string(session->rank()) + " of " +
+                                                 std::to_string(session->size()));
+    } else {
+      prepare({session->rank(), session->size()}, session.get());
+      workers = std::jthread([&] { work(root); });
+    }
+
+    if (!root) {
       sweep::CaseOutcome o;
       while (box.pop(o)) session->send(o);
       session->done();
       return kExitOk;
     }
-
-    sweep::ResultsWriter writer(results, layout.headerLine(), first, resume.header);
-    SweepProgress progress(total, first, resume.failures, parser.isSet("quiet"));
-    std::atomic<std::size_t> failures{resume.failures};
-    auto record = [&](sweep::CaseOutcome o) {
-      if (o.failed) ++failures;
-      const bool failed = o.failed;
-      writer.submit(std::move(o));
-      progress.caseDone(failed);
-    };
-    {
-      std::jthread workers([&] { runPool(mine, threads, [&](std::size_t k) { record(run(k)); }); });
-      session->receive(record);
-    }
-    writer.check();
-    progress.finish();
-    if (writer.written() != total)
+    session->receive(record);
+    workers.join();
+    writer->check();
+    progress->finish();
+    if (writer->written() != total)
       throw Error(ErrorCode::Internal, {results.string(), "", "", -1.0},
-                  "only " + std::to_string(writer.written()) + " of " + std::to_string(total) + " cases were written");
+                  "only " + std::to_string(writer->written()) + " of " + std::to_string(total) + " cases were written");
     if (!parser.isSet("quiet"))
       std::cout << (spec.name.empty() ? file.stem().string() : spec.name) << ": " << total << " cases ("
                 << total - first << " run now), " << failures.load() << " failed -> " << results.string() << "\n";

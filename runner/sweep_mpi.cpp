@@ -17,6 +17,11 @@ constexpr int kTagOutcome = 1;
 constexpr int kTagDone = 2;
 }  // namespace
 
+std::optional<Placement> placement() {
+  if (!launched()) return Placement{};
+  return placementFromEnvironment();
+}
+
 std::unique_ptr<Session> Session::start() {
   auto s = std::make_unique<Session>();
   if (!launched()) return s;

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 
 #include "superblock/sweep.hpp"
 
@@ -13,6 +14,17 @@ namespace superblock::cli::mpi {
 
 // Whether mpirun (or another PMI launcher) started this process.
 bool launched();
+
+struct Placement {
+  int rank = 0, size = 1;
+};
+// This process's rank and the number of ranks, known before MPI_Init: {0, 1} when not launched,
+// else read from the launcher's environment (OMPI_COMM_WORLD_RANK/SIZE, PMI_RANK/SIZE), so a
+// rank can start its cases while MPI_Init waits on the launcher. Empty when the environment does
+// not say, or when this build cannot run on that many ranks (Session::start() then tells why).
+std::optional<Placement> placement();
+// The launcher's environment alone (both builds use it).
+std::optional<Placement> placementFromEnvironment();
 
 class Session {
  public:

@@ -5,6 +5,13 @@
 
 namespace superblock::cli::mpi {
 
+std::optional<Placement> placement() {
+  if (!launched()) return Placement{};
+  const auto at = placementFromEnvironment();
+  if (at && at->size == 1) return at;
+  return std::nullopt;  // start() reports a launch on several ranks
+}
+
 std::unique_ptr<Session> Session::start() {
   if (launched()) {
     const char* size = std::getenv("OMPI_COMM_WORLD_SIZE");
