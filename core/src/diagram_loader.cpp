@@ -128,6 +128,7 @@ class Loader {
     Source src{effective_file, fs::path(effective_file).parent_path(), "", ""};
     std::vector<ChainEntry> chain;
     if (!effective_file.empty()) chain.push_back({canonicalOf(effective_file), effective_file});
+    Json resolved;
     DiagramNode node = load(effective, src, [&](const std::vector<VariableDef>& declared) {
       std::vector<std::string> names;
       for (const auto& d : declared) names.push_back(d.name);
@@ -144,7 +145,9 @@ class Loader {
         }
       for (auto& def : setOverrides(declared, extended.empty() ? src : top)) out.push_back(std::move(def));
       return out;
-    }, chain, true);
+    }, chain, true, resolved);
+    // Converted once here: every level's resolved stays an ordered Json until it is inlined.
+    node.resolved = nlohmann::json(std::move(resolved));
     if (!extended.empty()) node.resolved["extended_by"] = extended;
     return node;
   }
@@ -239,8 +242,9 @@ class Loader {
     return out;
   }
 
+  // `resolved_out`: this level's resolved JSON (DiagramNode::resolved is set on the top only).
   DiagramNode load(const Json& doc, const Source& src, const OverrideBuilder& overrides,
-                   std::vector<ChainEntry>& chain, bool top) {
+                   std::vector<ChainEntry>& chain, bool top, Json& resolved_out) {
     const Location here = src.at("");
     if (!doc.is_object())
       throw Error(ErrorCode::ParamKind, here,
@@ -316,7 +320,7 @@ class Loader {
     resolved["log"] = logs(doc, src, node);
 
     node.variables = std::move(env.vars);
-    node.resolved = nlohmann::json(resolved);
+    resolved_out = std::move(resolved);
     return node;
   }
 
@@ -593,10 +597,11 @@ class Loader {
       }
       return out;
     };
-    DiagramNode child = load(*sub_doc, sub, overrides, chain, false);
+    Json child_resolved;
+    DiagramNode child = load(*sub_doc, sub, overrides, chain, false, child_resolved);
     if (pushed) chain.pop_back();
     resolved["params"] = std::move(resolved_params);
-    resolved["diagram"] = Json(child.resolved);
+    resolved["diagram"] = std::move(child_resolved);
     node.sub = std::make_unique<DiagramNode>(std::move(child));
   }
 

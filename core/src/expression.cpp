@@ -3,6 +3,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <deque>
 #include <numbers>
 #include <vector>
@@ -13,23 +14,40 @@ namespace superblock::detail {
 
 namespace {
 
-// Storage for names muparser does not know: the factory hands out a slot and records the name, so
-// that an unknown name becomes our own UnknownVariable error instead of a bare parse error.
-struct UnknownNames {
-  std::vector<std::string> names;
-  std::deque<double> slots;
+// Names are resolved as muparser meets them (its variable factory), so an expression costs only
+// the names it uses, and an unknown name becomes our own UnknownVariable error instead of a bare
+// parse error. `unknown` collects the names that are not scalars of the scope.
+struct Names {
+  const Scope* scope = nullptr;  // null: collect every name (expressionNames)
+  std::vector<std::string> unknown;
+  std::deque<double> slots;      // DefineVar keeps pointers: a deque never moves its elements
 };
 
-double* recordUnknown(const char* name, void* user) {
-  auto* u = static_cast<UnknownNames*>(user);
-  u->names.emplace_back(name);
-  u->slots.push_back(0.0);
-  return &u->slots.back();
+double* resolveName(const char* name, void* user) {
+  auto* n = static_cast<Names*>(user);
+  double value = 0.0;
+  bool known = false;
+  if (n->scope) {
+    if (auto it = n->scope->find(name); it != n->scope->end()) {
+      known = !it->second.is_string && it->second.number.size() == 1;
+      if (known) value = it->second.number(0, 0);
+    } else if (std::strcmp(name, "pi") == 0 || std::strcmp(name, "e") == 0) {
+      known = true;  // a variable of the scope may shadow them
+      value = name[0] == 'p' ? std::numbers::pi : std::numbers::e;
+    }
+  }
+  if (!known) n->unknown.emplace_back(name);
+  n->slots.push_back(value);
+  return &n->slots.back();
 }
 
-void defineConstants(mu::Parser& p, const Scope& scope) {
-  if (!scope.count("pi")) p.DefineConst("pi", std::numbers::pi);
-  if (!scope.count("e")) p.DefineConst("e", std::numbers::e);
+// One parser per thread, reused: constructing a mu::Parser (its function and operator tables) cost
+// more than parsing and evaluating a typical parameter expression.
+mu::Parser& threadParser(Names& names) {
+  thread_local mu::Parser parser;
+  parser.ClearVar();
+  parser.SetVarFactory(resolveName, &names);
+  return parser;
 }
 
 std::string shapeOf(const Variable& v) {
@@ -48,18 +66,9 @@ std::string parserMessage(const mu::ParserError& e) {
 }  // namespace
 
 double evaluateExpression(const std::string& text, const Scope& scope, const Location& where) {
-  mu::Parser parser;
-  std::vector<double> values;
-  values.reserve(scope.size());  // DefineVar keeps pointers: no reallocation below
-  for (const auto& [name, var] : scope) {
-    if (var.is_string || var.number.size() != 1) continue;
-    values.push_back(var.number(0, 0));
-    parser.DefineVar(name, &values.back());
-  }
-  defineConstants(parser, scope);
-  UnknownNames unknown;
-  parser.SetVarFactory(recordUnknown, &unknown);
-
+  Names names;
+  names.scope = &scope;
+  mu::Parser& parser = threadParser(names);
   double result = 0.0;
   std::optional<mu::ParserError> parse_error;
   try {
@@ -70,8 +79,8 @@ double evaluateExpression(const std::string& text, const Scope& scope, const Loc
   }
 
   const std::string quoted = "'" + text + "'";
-  if (!unknown.names.empty()) {
-    const std::string& name = unknown.names.front();
+  if (!names.unknown.empty()) {
+    const std::string name = names.unknown.front();
     if (auto it = scope.find(name); it != scope.end())
       throw Error(ErrorCode::Expression, where,
                   "expression " + quoted + " uses '" + name + "', which is " + shapeOf(it->second) +
@@ -87,6 +96,8 @@ double evaluateExpression(const std::string& text, const Scope& scope, const Loc
                       " is out of the range of a double (|x| < 1.8e308); expected a finite number");
     std::vector<std::string> candidates;
     for (const auto& [n, v] : scope) candidates.push_back(n);
+    for (const char* c : {"pi", "e"})
+      if (!scope.count(c)) candidates.emplace_back(c);
     for (const auto& [n, c] : parser.GetConst())
       if (n.rfind('_', 0) != 0) candidates.push_back(n);  // not muparser's _pi, _e
     for (const auto& [n, f] : parser.GetFunDef()) candidates.push_back(n);
@@ -109,16 +120,15 @@ double evaluateExpression(const std::string& text, const Scope& scope, const Loc
 }
 
 std::set<std::string> expressionNames(const std::string& text) {
-  mu::Parser parser;  // no constants: a variable named pi or e must count as a dependency
-  UnknownNames unknown;
-  parser.SetVarFactory(recordUnknown, &unknown);
+  Names names;  // no scope: every name, pi and e included, counts as a dependency
+  mu::Parser& parser = threadParser(names);
   try {
     parser.SetExpr(text);
     (void)parser.GetUsedVar();
   } catch (const mu::ParserError&) {
     // Reported when the expression is evaluated.
   }
-  return {unknown.names.begin(), unknown.names.end()};
+  return {names.unknown.begin(), names.unknown.end()};
 }
 
 bool isIdentifier(const std::string& s, bool allow_dash) {

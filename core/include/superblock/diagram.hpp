@@ -64,7 +64,7 @@ struct DiagramNode {
   };
   std::vector<Log> logs;
   std::optional<SimulationSpec> simulation;  // top level only
-  nlohmann::json resolved;  // the diagram JSON with sub-diagram files inlined and params evaluated
+  nlohmann::json resolved;  // top level only: the JSON with sub-diagram files inlined, params evaluated
 };
 
 struct BlockNode {
