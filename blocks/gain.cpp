@@ -26,9 +26,14 @@ class Gain final : public Block, public Memoryless {
     requireOut(w, 0, static_cast<int>(K_.rows()), where_, "y", why + ", so y has " + std::to_string(K_.rows()) + " elements");
   }
 
+  void initialize(const InitContext&) override {
+    one_ = scalar_ && outputWidth(0) == 1;
+    k_ = K_(0, 0), u_ = inData(0), y_ = outData(0);
+  }
+
   void output(const StepContext&) override {
-    if (scalar_ && outputWidth(0) == 1) {  // the common case: no Eigen expression for one element
-      *outData(0) = K_(0, 0) * *inData(0);
+    if (one_) {  // the common case: no Eigen expression for one element, pointers cached
+      *y_ = k_ * *u_;
       return;
     }
     Eigen::Map<Eigen::VectorXd> y = out(0);
@@ -41,6 +46,10 @@ class Gain final : public Block, public Memoryless {
   Location where_;
   InferRounds rounds_;
   bool scalar_ = true;
+  bool one_ = false;
+  double k_ = 0.0;
+  const double* u_ = nullptr;
+  double* y_ = nullptr;
 };
 
 }  // namespace

@@ -45,12 +45,16 @@ class Integrator final : public Block {
     upper_ = broadcast(upper_in_, n_);
     x() = broadcast(p_x0_, n_);
     limited_steps_ = 0;
+    if (n_ == 1) {  // a scalar state (the surface positions): pointers and limits cached before t=0
+      x0_ = x().data(), dx0_ = dx().data(), u0_ = inData(0), y0_ = outData(0);
+      lo0_ = lower_(0), hi0_ = upper_(0);
+    }
   }
 
   void output(const StepContext&) override {
     if (n_ == 1) {  // the same max/min as Eigen's one-element expression below
-      const double v = x().data()[0];
-      *outData(0) = limited_ ? std::min(std::max(v, lower_(0)), upper_(0)) : v;
+      const double v = *x0_;
+      *y0_ = limited_ ? std::min(std::max(v, lo0_), hi0_) : v;
       return;
     }
     if (limited_) out(0) = x().cwiseMax(lower_).cwiseMin(upper_);
@@ -58,6 +62,12 @@ class Integrator final : public Block {
   }
 
   void derivatives(const StepContext&) override {
+    if (n_ == 1) {  // as the loop below, for one element
+      const double xs = *x0_, u = *u0_;
+      const bool stuck = (xs >= hi0_ && u > 0.0) || (xs <= lo0_ && u < 0.0);
+      *dx0_ = stuck ? 0.0 : u;
+      return;
+    }
     auto u = in(0);
     auto xs = x();
     auto d = dx();
@@ -85,6 +95,11 @@ class Integrator final : public Block {
   }
 
  private:
+  double* x0_ = nullptr;
+  double* dx0_ = nullptr;
+  const double* u0_ = nullptr;
+  double* y0_ = nullptr;
+  double lo0_ = 0.0, hi0_ = 0.0;
   Eigen::VectorXd p_x0_, lower_in_, upper_in_, lower_, upper_;
   Location where_;
   InferRounds rounds_;

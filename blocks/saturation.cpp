@@ -33,9 +33,18 @@ class Saturation final : public Block {
     upper_ = broadcast(upper_in_, n);
     saturated_steps_ = 0;
     steps_ = 0;
+    u_ = inData(0), y_ = outData(0);
+    scalar_ = n == 1;
+    lo0_ = lower_(0), hi0_ = upper_(0);
   }
 
   void output(const StepContext&) override {
+    if (scalar_) {  // one element (the rate limiters): pointers and limits cached before t=0
+      const double y = std::min(std::max(*u_, lo0_), hi0_);
+      *y_ = y;
+      clipped_ = y != *u_;
+      return;
+    }
     const double* u = inData(0);
     double* y = outData(0);
     clipped_ = false;
@@ -61,6 +70,10 @@ class Saturation final : public Block {
 
  private:
   Eigen::VectorXd lower_in_, upper_in_, lower_, upper_;
+  const double* u_ = nullptr;
+  double* y_ = nullptr;
+  double lo0_ = 0.0, hi0_ = 0.0;
+  bool scalar_ = false;
   Location where_;
   InferRounds rounds_;
   int fixed_ = -1;

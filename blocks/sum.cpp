@@ -23,12 +23,34 @@ class Sum final : public Block, public Memoryless {
   void inferWidths(Widths& w) override { broadcastWidths(w, where_); }
 
   void initialize(const InitContext&) override {
+    two_ = scalar2_ = false;
     if (sign_.size() != 2) return;
+    two_ = true;
     sign0_ = sign_[0], sign1_ = sign_[1];
     u0_ = inData(0), u1_ = inData(1);
+    y_ = outData(0);
+    n_ = outputWidth(0);
+    scalar2_ = n_ == 1;
+    step0_ = inputWidth(0) == 1 ? 0 : 1, step1_ = inputWidth(1) == 1 ? 0 : 1;
   }
 
   void output(const StepContext&) override {
+    if (scalar2_) {  // two scalar inputs (the error junctions): pointers cached before t=0
+      double acc = 0.0;
+      acc += sign0_ * *u0_;
+      acc += sign1_ * *u1_;
+      *y_ = acc;
+      return;
+    }
+    if (two_) {  // two vector inputs (a scalar one is added to every element): cached pointers
+      for (int i = 0; i < n_; ++i) {
+        double acc = 0.0;
+        acc += sign0_ * u0_[i * step0_];
+        acc += sign1_ * u1_[i * step1_];
+        y_[i] = acc;
+      }
+      return;
+    }
     double* y = outData(0);
     const int n = outputWidth(0), m = static_cast<int>(sign_.size());
     if (n == 1) {  // scalar signals, the common case: no width test per input
@@ -55,6 +77,9 @@ class Sum final : public Block, public Memoryless {
   double sign0_ = 0, sign1_ = 0;  // two inputs (error junctions): cached before t=0
   const double* u0_ = nullptr;
   const double* u1_ = nullptr;
+  double* y_ = nullptr;
+  int n_ = 0, step0_ = 0, step1_ = 0;
+  bool two_ = false, scalar2_ = false;
 };
 
 }  // namespace

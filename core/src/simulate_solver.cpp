@@ -2,6 +2,7 @@
 // function copies each stage state into X, runs the Continuous blocks' output() (minor) and
 // derivatives(), and copies dX out. X itself is the committed state a block may change in
 // update() (clamping), so it is copied in at the start of every step.
+#include <cstdint>
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -25,8 +26,15 @@ using State = std::vector<double>;
 // which calls libc's memmove, whose start-up cost dominated these ~10-element copies (11 % of the
 // flagship's time).
 void copyStates(const std::vector<double>& from, std::vector<double>& to) {
-  Eigen::Map<Eigen::VectorXd>(to.data(), static_cast<Eigen::Index>(to.size())) =
-      Eigen::Map<const Eigen::VectorXd>(from.data(), static_cast<Eigen::Index>(from.size()));
+  const auto n = static_cast<Eigen::Index>(to.size());
+  // std::vector's storage comes from operator new, 16-byte aligned on the usual ABIs: an aligned
+  // map skips the peeling Eigen does for an unaligned one (8 states, 10 copies per step).
+  if ((reinterpret_cast<std::uintptr_t>(to.data()) | reinterpret_cast<std::uintptr_t>(from.data())) % 16 == 0) {
+    Eigen::Map<Eigen::VectorXd, Eigen::Aligned16>(to.data(), n) =
+        Eigen::Map<const Eigen::VectorXd, Eigen::Aligned16>(from.data(), n);
+    return;
+  }
+  Eigen::Map<Eigen::VectorXd>(to.data(), n) = Eigen::Map<const Eigen::VectorXd>(from.data(), n);
 }
 
 bool g_prune = true;

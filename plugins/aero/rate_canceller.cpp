@@ -38,15 +38,17 @@ class RateCanceller final : public Block {
   // The position arrives from an integrator (no feedthrough there), so no loop forms.
   bool feedthrough(int, int) const override { return true; }
 
-  void initialize(const InitContext&) override { cancelling_ = 0; }
+  void initialize(const InitContext&) override {
+    cancelling_ = 0;
+    rate_ = inData(0), pos_ = inData(1), up_ = inData(2), lo_ = inData(3);
+    c_ = outData(0);
+    n_ = outputWidth(0);
+  }
 
   void output(const StepContext&) override {
-    const double* rate = inData(0);
-    const double* pos = inData(1);
-    const double* up = inData(2);
-    const double* lo = inData(3);
-    double* c = outData(0);
-    const int n = outputWidth(0);
+    const double *rate = rate_, *pos = pos_, *up = up_, *lo = lo_;
+    double* c = c_;
+    const int n = n_;
     for (int i = 0; i < n; ++i) {
       const bool stop = (pos[i] >= up[i] && rate[i] > 0.0) || (pos[i] <= lo[i] && rate[i] < 0.0);
       c[i] = stop ? -rate[i] : 0.0;
@@ -65,6 +67,9 @@ class RateCanceller final : public Block {
   nlohmann::json metrics() const override { return {{"cancelling_steps", cancelling_}}; }
 
  private:
+  const double *rate_ = nullptr, *pos_ = nullptr, *up_ = nullptr, *lo_ = nullptr;  // cached before t=0
+  double* c_ = nullptr;
+  int n_ = 0;
   Location where_;
   long cancelling_ = 0;
 };
