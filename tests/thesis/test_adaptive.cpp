@@ -67,20 +67,26 @@ TEST(Adaptive, ParameterChangeKeepsBothCriteria) {
 TEST(Adaptive, ParameterChangeIsDetectedShortlyAfterSixSeconds) {
   const auto& r = scenario("adaptive_parameter_change");
   const double alarm = firstAbove(r, "fault_r", kR0, 6.0);
-  EXPECT_LT(alarm, 6.5) << "Figure 5-67: r exceeds r0 shortly after the change";
+  // Figure 5-67: r exceeds r0 shortly after the change; Section 4.4.3: gamma2 = 0.95 "only
+  // introduces a detection delay between 20 and 30 samples" (T = 0.01 s).
+  EXPECT_GE(alarm, 6.0 + 0.01);
+  EXPECT_LE(alarm, 6.0 + 30 * 0.01 + 1e-9) << "detected more than 30 samples after the change";
 }
 
 TEST(Adaptive, ParameterChangeEstimateMovesToMachThreeValues) {
   const auto& r = scenario("adaptive_parameter_change");
+  // The estimate over the last second, not at one instant: perturbing the anti-aliasing pole by
+  // 1e-12..1e-10 (relative) moves h21 at t = 10 s between -0.0263 and -0.0298 (true -0.0325) but
+  // its mean over 9..10 s only between -0.0307 and -0.0322 (the loop amplifies round-off).
   for (int k = 0; k < 4; ++k) {
     const std::string col = "H_estimate[" + std::to_string(k) + "]";
     EXPECT_NEAR(r.valueAt(col, 5.99), kH[0][k], 0.05 * std::abs(kH[0][k])) << col << " before";
-    const double late = r.valueAt(col, 10.0);
+    const double late = r.mean(col, 9.0, 10.0);
     EXPECT_LT(std::abs(late - kH[1][k]), 0.1 * std::abs(late - kH[0][k])) << col << " after";
     EXPECT_GT(late * kH[1][k], 0.0) << col << ": h22 changes sign at Mach 0.3";
   }
   for (int k : {0, 1, 2})  // to within 15 % (h22 is ten times smaller than its noise-free jitter)
-    EXPECT_NEAR(r.valueAt("H_estimate[" + std::to_string(k) + "]", 10.0), kH[1][k], 0.15 * std::abs(kH[1][k]));
+    EXPECT_NEAR(r.mean("H_estimate[" + std::to_string(k) + "]", 9.0, 10.0), kH[1][k], 0.15 * std::abs(kH[1][k]));
 }
 
 TEST(Adaptive, ParameterChangeFlaperonRateLimitingIsBrief) {
