@@ -3,9 +3,12 @@
 // Every run-time failure ends the run with an Error in the result; rows computed so far are kept,
 // and finish() and metrics() always run.
 #include <chrono>
+#include <cstdint>
 #include <cmath>
 #include <cstdio>
 #include <string>
+
+#include <sys/mman.h>
 
 #include "simulate_internal.hpp"
 #include "superblock/engine.hpp"
@@ -13,6 +16,23 @@
 namespace superblock {
 
 namespace {
+
+// The log is written once, row by row: for a large one, ask for transparent huge pages before
+// it is first touched. On a VM a 4 kB page fault costs microseconds; a 1000 s log of five
+// signals at 10 ms (4 MB) spent a tenth of its run in them.
+void allocateSamples(std::vector<double>& samples, std::size_t n) {
+  samples.clear();
+  samples.reserve(n);
+#ifdef MADV_HUGEPAGE
+  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
+  const auto begin = reinterpret_cast<std::uintptr_t>(samples.data());
+  const std::uintptr_t first = (begin + kHuge - 1) & ~(kHuge - 1);
+  const std::uintptr_t end = begin + n * sizeof(double);
+  if (end > first + kHuge)  // advice only: failure or THP "never" changes nothing
+    (void)madvise(reinterpret_cast<void*>(first), (end - first) & ~(kHuge - 1), MADV_HUGEPAGE);
+#endif
+  samples.assign(n, 0.0);
+}
 
 Location blockAt(const Model& m, int block, double t) {
   Location l;
@@ -86,7 +106,7 @@ RunResult simulate(Model& m) {
   const std::int64_t N = m.finalTick();
   const std::int64_t every = m.logTicks();
   const std::size_t rows = static_cast<std::size_t>(N / every + 1);
-  r.samples.assign(rows * ncol, 0.0);
+  allocateSamples(r.samples, rows * ncol);
   std::size_t logged = 0;
 
   const double h = m.baseStep();

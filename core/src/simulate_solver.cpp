@@ -65,9 +65,12 @@ struct Stages {
     *stage_t = t;
     copyStates(x, model->continuousStates());
     const StepContext ctx{t, false, tick};
+    // Held in locals: through the virtual calls the compiler would reload the vector each time.
+    Block* const* blocks = pass->block.data();
+    const std::size_t n = pass->block.size();
     std::size_t k = 0;
     try {  // the block is noted only when it throws, not with a store per call
-      for (; k < pass->block.size(); ++k) pass->block[k]->output(ctx);
+      for (; k < n; ++k) blocks[k]->output(ctx);
     } catch (...) {
       *stage_block = pass->index[k];
       throw;
