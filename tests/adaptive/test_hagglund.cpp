@@ -249,7 +249,9 @@ TEST(Hagglund, FaultDetectorFiresWithin30SamplesOfAnAbruptChange) {
   // Section 4.4.3: gamma2 = 0.95 gives a detection delay of 20 to 30 samples. B1 (and the rest of
   // the model) switch from Table A-2 to Table A-3. The delay is random (it depends on where r
   // stood at the change), so over 50 seeds: median <= 25, at least 90% within 30 samples, all
-  // within 40 and none missed.
+  // within 40 and none missed. Measured: median 17, 48 of 50 within 27, seed 28 at 30 and seed 23
+  // at 32 -- r stood at -0.32 at the change, and the two outputs' scalar updates (each moves r)
+  // disagreed in sign for some samples while w turned to the new direction.
   Scenario s;
   s.change = 600;
   s.samples = 700;
