@@ -1,6 +1,9 @@
 // Variables, expressions, --set overrides and the simulation section.
+#include <atomic>
 #include <cmath>
 #include <numbers>
+#include <thread>
+#include <vector>
 
 #include "loader_fixture.hpp"
 
@@ -69,6 +72,39 @@ TEST(LoaderVariables, ParseErrorGivesMuparserMessageAndPosition) {
     loadText(diagram("{}", R"({"id": "g", "type": "Gain", "params": {"K": "1, 2"}})"));
   }, ErrorCode::Expression);
   EXPECT_NE(two.message().find("expected one"), std::string::npos) << two.message();
+}
+
+TEST(LoaderVariables, NothingLeaksFromOneExpressionToTheNext) {
+  // The loader reuses one muparser per thread. A name bound by one expression -- in a load that
+  // failed, or as pi or a variable of another scope -- must not be seen by the next one.
+  expectError([] { loadText(diagram(R"({"q": 3})", R"({"id": "g", "type": "Gain", "params": {"K": "q*(2"}})")); },
+              ErrorCode::Expression);
+  Error e = expectError([] { loadText(diagram("{}", R"({"id": "g", "type": "Gain", "params": {"K": "q + 1"}})")); },
+                        ErrorCode::UnknownVariable);
+  EXPECT_NE(e.message().find("unknown variable 'q'"), std::string::npos) << e.message();
+  // pi shadowed by a variable, then the constant again; e likewise.
+  EXPECT_DOUBLE_EQ(loadText(diagram(R"({"pi": 3, "e": 2})", R"({"id": "g", "type": "Gain", "params": {"K": "pi*e"}})"))
+                       .blocks[0].params.scalar("K"), 6.0);
+  EXPECT_DOUBLE_EQ(loadText(diagram("{}", R"({"id": "g", "type": "Gain", "params": {"K": "pi*e"}})"))
+                       .blocks[0].params.scalar("K"), std::numbers::pi * std::numbers::e);
+  // The same expression over another scope takes that scope's value.
+  for (double w : {2.0, 5.0})
+    EXPECT_DOUBLE_EQ(loadText(diagram("{\"w\": " + std::to_string(w) + "}",
+                                      R"({"id": "g", "type": "Gain", "params": {"K": "w^2"}})"))
+                         .blocks[0].params.scalar("K"), w * w);
+  // Threads each have their own parser: four threads, each its own value of w, many times.
+  std::vector<std::thread> pool;
+  std::atomic<int> wrong{0};
+  for (int t = 1; t <= 4; ++t)
+    pool.emplace_back([t, &wrong] {
+      for (int k = 0; k < 50; ++k) {
+        const DiagramNode d = loadText(diagram("{\"w\": " + std::to_string(t) + "}",
+                                               R"({"id": "g", "type": "Gain", "params": {"K": "w*10 + 1"}})"));
+        if (d.blocks[0].params.scalar("K") != 10.0 * t + 1) ++wrong;
+      }
+    });
+  for (auto& th : pool) th.join();
+  EXPECT_EQ(wrong.load(), 0);
 }
 
 TEST(LoaderVariables, VectorVariableInAScalarExpressionIsNamed) {
