@@ -46,15 +46,15 @@ class Integrator final : public Block {
     x() = broadcast(p_x0_, n_);
     limited_steps_ = 0;
     if (n_ == 1) {  // a scalar state (the surface positions): pointers and limits cached before t=0
-      x0_ = x().data(), dx0_ = dx().data(), u0_ = inData(0), y0_ = outData(0);
+      xp_ = x().data(), dxp_ = dx().data(), inp_ = inData(0), yp_ = outData(0);
       lo0_ = lower_(0), hi0_ = upper_(0);
     }
   }
 
   void output(const StepContext&) override {
     if (n_ == 1) {  // the same max/min as Eigen's one-element expression below
-      const double v = *x0_;
-      *y0_ = limited_ ? std::min(std::max(v, lo0_), hi0_) : v;
+      const double v = *xp_;
+      *yp_ = limited_ ? std::min(std::max(v, lo0_), hi0_) : v;
       return;
     }
     if (limited_) out(0) = x().cwiseMax(lower_).cwiseMin(upper_);
@@ -63,9 +63,9 @@ class Integrator final : public Block {
 
   void derivatives(const StepContext&) override {
     if (n_ == 1) {  // as the loop below, for one element
-      const double xs = *x0_, u = *u0_;
+      const double xs = *xp_, u = *inp_;
       const bool stuck = (xs >= hi0_ && u > 0.0) || (xs <= lo0_ && u < 0.0);
-      *dx0_ = stuck ? 0.0 : u;
+      *dxp_ = stuck ? 0.0 : u;
       return;
     }
     auto u = in(0);
@@ -95,10 +95,11 @@ class Integrator final : public Block {
   }
 
  private:
-  double* x0_ = nullptr;
-  double* dx0_ = nullptr;
-  const double* u0_ = nullptr;
-  double* y0_ = nullptr;
+  // n = 1: the state, its derivative, the input and the output, bound before t=0.
+  double* xp_ = nullptr;
+  double* dxp_ = nullptr;
+  const double* inp_ = nullptr;
+  double* yp_ = nullptr;
   double lo0_ = 0.0, hi0_ = 0.0;
   Eigen::VectorXd p_x0_, lower_in_, upper_in_, lower_, upper_;
   Location where_;
