@@ -53,14 +53,9 @@ class Sum final : public Block, public Memoryless {
     }
     double* y = outData(0);
     const int n = outputWidth(0), m = static_cast<int>(sign_.size());
-    if (n == 1) {  // scalar signals, the common case: no width test per input
+    if (n == 1) {  // scalar signals (one or three and more inputs): no width test per input
       double acc = 0.0;  // summed from 0.0 in input order, as below (same rounding, same -0)
-      if (m == 2) {
-        acc += sign0_ * *u0_;
-        acc += sign1_ * *u1_;
-      } else {
-        for (int k = 0; k < m; ++k) acc += sign_[k] * *inData(k);
-      }
+      for (int k = 0; k < m; ++k) acc += sign_[k] * *inData(k);
       *y = acc;
       return;
     }

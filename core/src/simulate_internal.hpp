@@ -9,6 +9,24 @@
 
 namespace superblock {
 
+// Runs call(entry) for the entries of a pass (each with .index, the block's) that are due. The
+// block the pass is in is noted in `current` only when it throws, not with a store per call.
+// The passes of Model and the solver stages share it.
+template <class List, class Due, class Call>
+void walkPass(const List& list, int& current, Due&& due, Call&& call) {
+  const auto* at = list.data();
+  try {
+    for (const auto& e : list) {
+      if (!due(e)) continue;
+      at = &e;
+      call(e);
+    }
+  } catch (...) {
+    current = at->index;
+    throw;
+  }
+}
+
 // Advances the model's continuous states X from a major step t to t + h. Everything it needs is
 // allocated by the constructor, before t = 0.
 class Integrator {

@@ -2,6 +2,7 @@
 // These walk precomputed index lists only: no lookups, no allocation.
 #include <algorithm>
 
+#include "simulate_internal.hpp"
 #include "superblock/model.hpp"
 
 namespace superblock {
@@ -47,46 +48,26 @@ void Model::markDueRates(std::int64_t tick) {
   }
 }
 
-namespace {
-
-// Runs call(entry) for the entries of a pass that are due. The pass notes the block it is in only
-// when that block throws (current, for the error), not with a store per call.
-template <class List, class Due, class Call>
-void walk(const List& list, int& current, Due&& due, Call&& call) {
-  const auto* at = list.data();
-  try {
-    for (const auto& e : list) {
-      if (!due(e)) continue;
-      at = &e;
-      call(e);
-    }
-  } catch (...) {
-    current = at->index;
-    throw;
-  }
-}
-
-}  // namespace
 
 void Model::outputs(const StepContext& ctx) {
   if (ctx.major) {
     markDueRates(ctx.tick);
-    walk(major_list_, current_, [&](const PassEntry& e) { return due(e, ctx.tick); },
+    walkPass(major_list_, current_, [&](const PassEntry& e) { return due(e, ctx.tick); },
          [&](const PassEntry& e) { e.block->output(ctx); });
   } else {
-    walk(minor_list_, current_, [](const PassEntry&) { return true; },
+    walkPass(minor_list_, current_, [](const PassEntry&) { return true; },
          [&](const PassEntry& e) { e.block->output(ctx); });
   }
 }
 
 void Model::updates(const StepContext& ctx) {
   markDueRates(ctx.tick);
-  walk(update_list_, current_, [&](const PassEntry& e) { return due(e, ctx.tick); },
+  walkPass(update_list_, current_, [&](const PassEntry& e) { return due(e, ctx.tick); },
        [&](const PassEntry& e) { e.block->update(ctx); });
 }
 
 void Model::derivatives(const StepContext& ctx) {
-  walk(deriv_list_, current_, [](const PassEntry&) { return true; },
+  walkPass(deriv_list_, current_, [](const PassEntry&) { return true; },
        [&](const PassEntry& e) { e.block->derivatives(ctx); });
 }
 

@@ -41,16 +41,20 @@ bool g_prune = true;
 
 // What one solver stage evaluates: the pruned blocks (or every Continuous one), fixed before t = 0.
 struct StagePass {
-  std::vector<int> index;
-  std::vector<Block*> block;
+  struct Entry {
+    Block* block;
+    int index;  // into Model::blocks()
+  };
+  std::vector<Entry> entries;
   explicit StagePass(Model& m) {
+    std::vector<int> index;
     if (g_prune) {
       index = stageBlocks(m);
     } else {
       for (int f : m.order())
         if (m.blocks()[f].sample_time.isContinuous() && !m.blocks()[f].view) index.push_back(f);
     }
-    for (int f : index) block.push_back(m.block(f).block.get());
+    for (int f : index) entries.push_back({m.block(f).block.get(), f});
   }
 };
 
@@ -65,17 +69,9 @@ struct Stages {
     *stage_t = t;
     copyStates(x, model->continuousStates());
     const StepContext ctx{t, false, tick};
-    // Held in locals: through the virtual calls the compiler would reload the vector each time.
-    Block* const* blocks = pass->block.data();
-    const std::size_t n = pass->block.size();
-    std::size_t k = 0;
-    try {  // the block is noted only when it throws, not with a store per call
-      for (; k < n; ++k) blocks[k]->output(ctx);
-    } catch (...) {
-      *stage_block = pass->index[k];
-      throw;
-    }
-    *stage_block = -1;
+    *stage_block = -1;  // set to the block if its output() throws
+    walkPass(pass->entries, *stage_block, [](const StagePass::Entry&) { return true; },
+             [&](const StagePass::Entry& e) { e.block->output(ctx); });
     model->derivatives(ctx);
     const std::vector<double>& dx = model->stateDerivatives();
     copyStates(dx, dxdt);
