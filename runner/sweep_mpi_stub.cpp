@@ -1,5 +1,6 @@
 // Built without MPI: a single rank, and a clear error when started by mpirun on several ranks.
 #include <cstdlib>
+#include <string>
 
 #include "sweep_mpi.hpp"
 
@@ -14,12 +15,11 @@ std::optional<Placement> placement() {
 
 std::unique_ptr<Session> Session::start() {
   if (launched()) {
-    const char* size = std::getenv("OMPI_COMM_WORLD_SIZE");
-    if (!size) size = std::getenv("PMI_SIZE");
-    if (size && std::atoi(size) > 1)
+    const auto at = placementFromEnvironment();
+    if (at && at->size > 1)
       throw Error(ErrorCode::Usage, {},
                   "this superblock was built without MPI, so it cannot share a sweep across the " +
-                      std::string(size) + " ranks of mpirun; install libopenmpi-dev and rebuild, "
+                      std::to_string(at->size) + " ranks of mpirun; install libopenmpi-dev and rebuild, "
                       "or run superblock sweep without mpirun (it uses threads)");
   }
   return std::make_unique<Session>();

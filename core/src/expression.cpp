@@ -20,7 +20,7 @@ namespace {
 struct Names {
   const Scope* scope = nullptr;  // null: collect every name (expressionNames)
   std::vector<std::string> unknown;
-  std::deque<double> slots;      // DefineVar keeps pointers: a deque never moves its elements
+  std::deque<double> slots;      // muparser keeps the factory's pointers: a deque never moves them
 };
 
 double* resolveName(const char* name, void* user) {
