@@ -219,20 +219,22 @@ const std::string kMpiEnv =
     // which LeakSanitizer would report at exit; the sweep's code is leak-checked on threads.
     "ASAN_OPTIONS=\"${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0\" ";
 
+// superblock sweep FILE on `ranks` ranks of mpirun, ended after 300 s if it hangs (exit 124).
+Outcome mpiSweep(int ranks, const std::string& file, const fs::path& out, const std::string& extra = "") {
+  return shell(kMpiEnv + "timeout 300 " + SUPERBLOCK_MPIRUN + " --allow-run-as-root --oversubscribe -n " +
+               std::to_string(ranks) + " " + SUPERBLOCK_CLI + " sweep " + file + " --out " + out.string() +
+               " --quiet" + extra);
+}
+
 TEST(SweepCli, RankCountDoesNotChangeTheResults) {
-  const std::string mpirun = SUPERBLOCK_MPIRUN;
-  if (mpirun.empty()) GTEST_SKIP() << "mpirun not installed";
+  if (std::string(SUPERBLOCK_MPIRUN).empty()) GTEST_SKIP() << "mpirun not installed";
   const std::string& threads = reference();
-  auto run = [&](int ranks, const std::string& file, const fs::path& dir, const std::string& extra) {
-    return shell(kMpiEnv + mpirun + " --allow-run-as-root --oversubscribe -n " + std::to_string(ranks) + " " +
-                 SUPERBLOCK_CLI + " sweep " + file + " --out " + dir.string() + " --quiet" + extra);
-  };
   // Without --resume each rank starts its cases while MPI_Init runs (its rank from mpirun's
   // environment); with --resume (here on an empty folder) only after rank 0 broadcast the point.
   for (const std::string extra : {"", " --resume"})
     for (int ranks : {1, 2}) {
       const fs::path dir = scratchDir("sweep_mpi_" + std::to_string(ranks) + (extra.empty() ? "" : "_resume"));
-      const Outcome o = run(ranks, kGridMc, dir, extra);
+      const Outcome o = mpiSweep(ranks, kGridMc, dir, extra);
       ASSERT_EQ(o.exit_code, 0) << o.output;
       EXPECT_EQ(readText(dir / "results.csv"), threads) << ranks << " ranks" << extra;
       EXPECT_EQ(readJson(dir / "manifest.json")["ranks"], ranks);
@@ -240,16 +242,14 @@ TEST(SweepCli, RankCountDoesNotChangeTheResults) {
 }
 
 TEST(SweepCli, ABadSweepOnSeveralRanksFailsWithItsErrorAndDoesNotHang) {
-  const std::string mpirun = SUPERBLOCK_MPIRUN;
-  if (mpirun.empty()) GTEST_SKIP() << "mpirun not installed";
+  if (std::string(SUPERBLOCK_MPIRUN).empty()) GTEST_SKIP() << "mpirun not installed";
   const fs::path dir = scratchDir("sweep_mpi_bad");
   const fs::path file = dir / "bad.json";
   writeText(file, R"({"format": "superblock-sweep/1", "diagram": ")" + sweepData("noisy_lag.json") +
                       R"(", "grid": {"no_such_variable": [1, 2]}})");
   // The probe fails on every rank before its first case, after MPI_Init has started on the main
   // thread: each rank must report the error (with the file and pointer) and mpirun must end.
-  const Outcome o = shell(kMpiEnv + "timeout 120 " + mpirun + " --allow-run-as-root --oversubscribe -n 2 " +
-                          SUPERBLOCK_CLI + " sweep " + file.string() + " --out " + (dir / "out").string() + " --quiet");
+  const Outcome o = mpiSweep(2, file.string(), dir / "out");
   EXPECT_NE(o.exit_code, 0) << o.output;
   EXPECT_NE(o.exit_code, 124) << "timed out: " << o.output;
   EXPECT_NE(o.output.find("no_such_variable"), std::string::npos) << o.output;
