@@ -22,7 +22,6 @@ namespace {
 using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 using Vec = Eigen::VectorXd;
 using CMap = Eigen::Map<const Eigen::VectorXd>;
-using MMap = Eigen::Map<Eigen::VectorXd>;
 
 // The scenario's numbers, as closed_loop.json, ac.json, actuator.json, sensors.json, ctrl.json,
 // adapt2.json and pindx.json give them for adaptive_parameter_change.
@@ -56,7 +55,8 @@ struct Loop {
   const double* upper = nullptr;
   const double* lower = nullptr;
   double u[2] = {0, 0};  // surface commands (CTRL output, held)
-  Eigen::MatrixXd C, aaA, aaB, aaC;
+  Eigen::MatrixXd C;
+  double aaA = 0.0, aaB = 0.0, aaC = 0.0;  // the anti-aliasing filters' scalar A, B, C
 
   // major-step outputs
   double y[2] = {0, 0}, ymeas[2] = {0, 0}, rate[2] = {0, 0};
@@ -76,13 +76,13 @@ struct Loop {
     // the same arithmetic, so the signals agree bit for bit (tests/perf).
     const Eigen::Map<const Eigen::Vector4d> xa(x + kAir);
     Eigen::Map<Eigen::Vector2d>(y).noalias() = C.topLeftCorner<2, 4>().lazyProduct(xa);
-    for (int i = 0; i < 2; ++i) ymeas[i] = aaC(0, 0) * x[kAA + i];
+    for (int i = 0; i < 2; ++i) ymeas[i] = aaC * x[kAA + i];
     if (!dx) return;
     Eigen::Map<Eigen::Vector4d> d(dx + kAir);
     d.noalias() = Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(A).lazyProduct(xa);
     d.noalias() += Eigen::Map<const Eigen::Matrix<double, 4, 2, Eigen::RowMajor>>(B).lazyProduct(
         Eigen::Map<const Eigen::Vector2d>(x + kPos));
-    for (int i = 0; i < 2; ++i) dx[kAA + i] = aaA(0, 0) * x[kAA + i] + aaB(0, 0) * y[i];
+    for (int i = 0; i < 2; ++i) dx[kAA + i] = aaA * x[kAA + i] + aaB * y[i];
   }
 };
 
@@ -198,9 +198,10 @@ void FlagshipFused::run() {
 
   Loop L;
   L.C = icfg.C;
-  L.aaA = Eigen::MatrixXd::Constant(1, 1, -(kAntialias / 1.0));
-  L.aaB = Eigen::MatrixXd::Constant(1, 1, 1.0);
-  L.aaC = Eigen::MatrixXd::Constant(1, 1, kAntialias / 1.0 - 0.0 * (kAntialias / 1.0));
+  // The filters' realisation as StateSpace builds it from num/den (sensors.json).
+  L.aaA = -(kAntialias / 1.0);
+  L.aaB = 1.0;
+  L.aaC = kAntialias / 1.0 - 0.0 * (kAntialias / 1.0);
 
   State x(kStates, 0.0), xs(kStates, 0.0);
   odeint::runge_kutta4<State> rk4;
