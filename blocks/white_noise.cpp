@@ -24,6 +24,7 @@ class WhiteNoise final : public Block {
 
   void initialize(const InitContext& ctx) override {
     rng_.seed(seed_ >= 0 ? static_cast<std::uint64_t>(seed_) : ctx.seed);
+    silent_ = (stddev_.array() == 0.0).all() && !mean_.unaryExpr([](double m) { return std::signbit(m); }).any();
     normal_.reset();
     value_.resize(mean_.size());
     sum_ = Eigen::VectorXd::Zero(mean_.size());
@@ -59,9 +60,16 @@ class WhiteNoise final : public Block {
   }
 
  private:
+  // With every stddev 0 (noise off) and no mean -0, mean + 0 * n is mean + 0.0 for every draw n
+  // (+0 + -0 is +0), so nothing is drawn: the same values, and no other block reads the stream.
   void draw() {
+    if (silent_) {
+      for (Eigen::Index i = 0; i < value_.size(); ++i) value_(i) = mean_(i) + 0.0;
+      return;
+    }
     for (Eigen::Index i = 0; i < value_.size(); ++i) value_(i) = mean_(i) + stddev_(i) * normal_(rng_);
   }
+  bool silent_ = false;
 
   long seed_;
   Eigen::VectorXd stddev_, mean_, value_, sum_, sum_sq_;
