@@ -20,6 +20,19 @@ void BM_Flagship_Engine(benchmark::State& state) {
 }
 BENCHMARK(BM_Flagship_Engine)->Unit(benchmark::kMillisecond);
 
+// The same in accelerator mode: the passes compiled (accelerate(), outside the timed loop).
+void BM_Flagship_Engine_Accelerated(benchmark::State& state) {
+  auto model = superblock_bench::loadAndCompile(superblock_bench::flagshipPath());
+  superblock::accelerate(*model);
+  for (auto _ : state) {
+    superblock::RunResult r = superblock::simulate(*model);
+    if (!r.complete) state.SkipWithError("flagship run incomplete");
+    benchmark::DoNotOptimize(r.samples.data());
+  }
+  state.counters["rtf"] = benchmark::Counter(10.0, benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_Flagship_Engine_Accelerated)->Unit(benchmark::kMillisecond);
+
 // The same with every Continuous block evaluated at every solver stage (before stage pruning).
 void BM_Flagship_Engine_FullStages(benchmark::State& state) {
   auto model = superblock_bench::loadAndCompile(superblock_bench::flagshipPath());

@@ -6,7 +6,7 @@
 namespace superblock::stdblocks {
 namespace {
 
-class Gain final : public Block, public Memoryless {
+class Gain final : public Block, public Memoryless, public GeneratesCode {
  public:
   explicit Gain(const Params& p) : K_(p.matrix("K")), where_(p.blockLocation()) {
     scalar_ = K_.rows() == 1 && K_.cols() == 1;
@@ -29,6 +29,14 @@ class Gain final : public Block, public Memoryless {
   void initialize(const InitContext&) override {
     one_ = scalar_ && outputWidth(0) == 1;
     k_ = K_(0, 0), u_ = inData(0), y_ = outData(0);
+  }
+
+  // A scalar K: y_i = K u_i (a matrix K is called: its products are Eigen's).
+  bool writeCode(Method m, CodeWriter& w) override {
+    if (m != Method::Output || !scalar_) return false;
+    const std::string k = w.number(K_(0, 0));
+    for (int i = 0; i < outputWidth(0); ++i) w.line(w.out(0, i) + " = " + k + " * " + w.in(0, i) + ";");
+    return true;
   }
 
   void output(const StepContext&) override {

@@ -10,7 +10,7 @@ namespace {
 
 constexpr double kNoLimit = 1e308;
 
-class Integrator final : public Block {
+class Integrator final : public Block, public GeneratesCode {
  public:
   explicit Integrator(const Params& p) : p_x0_(p.vector("x0")), where_(p.blockLocation()) {
     fixed_ = commonLength(p, {"x0", "lower", "upper"});
@@ -76,6 +76,32 @@ class Integrator final : public Block {
       const bool stuck = (xs(i) >= upper_(i) && u(i) > 0.0) || (xs(i) <= lower_(i) && u(i) < 0.0);
       d(i) = stuck ? 0.0 : u(i);
     }
+  }
+
+  // One state (the surface positions); wider integrators are called.
+  bool writeCode(Method m, CodeWriter& w) override {
+    if (n_ != 1) return false;
+    const std::string lo = w.number(lo0_), hi = w.number(hi0_), xs = w.x(0);
+    switch (m) {
+      case Method::Output:
+        w.line(w.out(0, 0) + " = " + (limited_ ? "std::min(std::max(" + xs + ", " + lo + "), " + hi + ")" : xs) + ";");
+        return true;
+      case Method::Derivatives: {
+        const std::string u = w.in(0, 0);
+        w.line(w.dx(0) + " = ((" + xs + " >= " + hi + " && " + u + " > 0.0) || (" + xs + " <= " + lo + " && " + u +
+               " < 0.0)) ? 0.0 : " + u + ";");
+        return true;
+      }
+      case Method::Update:
+        if (!limited_) {
+          w.line("/* no limits: nothing to do */");
+          return true;
+        }
+        w.line(xs + " = std::clamp(" + xs + ", " + lo + ", " + hi + ");");
+        w.line(w.field(&limited_steps_, "long") + " += (" + xs + " == " + lo + " || " + xs + " == " + hi + ");");
+        return true;
+    }
+    return false;
   }
 
   void update(const StepContext&) override {

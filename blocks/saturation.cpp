@@ -7,7 +7,7 @@
 namespace superblock::stdblocks {
 namespace {
 
-class Saturation final : public Block {
+class Saturation final : public Block, public GeneratesCode {
  public:
   explicit Saturation(const Params& p) : lower_in_(p.vector("lower")), upper_in_(p.vector("upper")), where_(p.blockLocation()) {
     fixed_ = commonLength(p, {"lower", "upper"});
@@ -56,6 +56,24 @@ class Saturation final : public Block {
       clipped |= y[i] != u[i];
     }
     clipped_ = clipped;
+  }
+
+  bool writeCode(Method m, CodeWriter& w) override {
+    const std::string clipped = w.field(&clipped_, "bool");
+    if (m == Method::Update) {
+      w.line("++" + w.field(&steps_, "long") + "; " + w.field(&saturated_steps_, "long") + " += " + clipped + ";");
+      return true;
+    }
+    if (m != Method::Output) return false;
+    // y = min(max(u, lower), upper) per element; clipped when some y differs from its u.
+    std::string any = "false";
+    for (int i = 0; i < outputWidth(0); ++i) {
+      const std::string u = w.in(0, i), y = w.out(0, i);
+      w.line(y + " = std::min(std::max(" + u + ", " + w.number(lower_(i)) + "), " + w.number(upper_(i)) + ");");
+      any += " | (" + y + " != " + u + ")";
+    }
+    w.line(clipped + " = " + any + ";");
+    return true;
   }
 
   void update(const StepContext&) override {

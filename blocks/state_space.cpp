@@ -6,7 +6,7 @@
 namespace superblock::stdblocks {
 namespace {
 
-class StateSpace final : public Block, public NoUpdate {
+class StateSpace final : public Block, public NoUpdate, public GeneratesCode {
  public:
   StateSpace(StateSpaceModel m, const Location& where) : m_(std::move(m)), where_(where) {
     feedthrough_ = m_.hasFeedthrough();
@@ -32,6 +32,20 @@ class StateSpace final : public Block, public NoUpdate {
       a_ = m_.A(0, 0), b_ = m_.B(0, 0), c_ = m_.C(0, 0), d_ = feedthrough_ ? m_.D(0, 0) : 0.0;
     Ar_ = m_.A, Br_ = m_.B, Cr_ = m_.C;
     if (feedthrough_) Dr_ = m_.D;
+  }
+
+  // First-order SISO (the actuator lags, the anti-aliasing filters), as outputScalar() and
+  // derivativesScalar(); the matrix kernels are called.
+  bool writeCode(Method m, CodeWriter& w) override {
+    if (kernels_.output != &StateSpace::outputScalar) return false;
+    if (m == Method::Output) {
+      const std::string cx = w.number(c_) + " * " + w.x(0);
+      w.line(w.out(0, 0) + " = " + (feedthrough_ ? cx + " + " + w.number(d_) + " * " + w.in(0, 0) : cx) + ";");
+      return true;
+    }
+    if (m != Method::Derivatives) return false;
+    w.line(w.dx(0) + " = " + w.number(a_) + " * " + w.x(0) + " + " + w.number(b_) + " * " + w.in(0, 0) + ";");
+    return true;
   }
 
   void output(const StepContext&) override { (this->*kernels_.output)(); }

@@ -1,6 +1,7 @@
 // Registration functions of the standard block library, one per block type (one file each).
 #pragma once
 
+#include "superblock/codegen.hpp"
 #include "superblock/registry.hpp"
 #include "superblock/step_hints.hpp"
 

@@ -5,7 +5,7 @@
 namespace superblock::stdblocks {
 namespace {
 
-class Sum final : public Block, public Memoryless {
+class Sum final : public Block, public Memoryless, public GeneratesCode {
  public:
   explicit Sum(const Params& p) : where_(p.blockLocation()) {
     const std::string& signs = p.string("signs");
@@ -32,6 +32,20 @@ class Sum final : public Block, public Memoryless {
     n_ = outputWidth(0);
     scalar2_ = n_ == 1;
     step0_ = inputWidth(0) == 1 ? 0 : 1, step1_ = inputWidth(1) == 1 ? 0 : 1;
+  }
+
+  // Every path of output() is acc = 0.0, then acc += sign_k u_k in input order, per element.
+  bool writeCode(Method m, CodeWriter& w) override {
+    if (m != Method::Output) return false;
+    for (int i = 0; i < outputWidth(0); ++i) {
+      std::string s = "{ double a = 0.0;";
+      for (std::size_t k = 0; k < sign_.size(); ++k) {
+        const int in = static_cast<int>(k);
+        s += " a += " + w.number(sign_[k]) + " * " + w.in(in, inputWidth(in) == 1 ? 0 : i) + ";";
+      }
+      w.line(s + " " + w.out(0, i) + " = a; }");
+    }
+    return true;
   }
 
   void output(const StepContext&) override {

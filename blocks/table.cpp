@@ -119,7 +119,7 @@ Eigen::MatrixXd readPoints(const Params& p) {
   return m;
 }
 
-class Table final : public Block, public Memoryless {
+class Table final : public Block, public Memoryless, public GeneratesCode {
  public:
   explicit Table(const Params& p) {
     const bool has_points = p.given("points"), has_file = p.given("file");
@@ -136,7 +136,44 @@ class Table final : public Block, public Memoryless {
     addOutput("y", static_cast<int>(values_.cols()));
   }
 
-  void initialize(const InitContext&) override { cursor_ = 0; }
+  void initialize(const InitContext&) override {
+    cursor_ = 0;
+    tp_ = times_.data(), vp_ = values_.data();
+  }
+
+  // output() statement for statement: the end rows held, else the segment found from the cursor.
+  bool writeCode(Method m, CodeWriter& w) override {
+    if (m != Method::Output) return false;
+    const Eigen::Index last = times_.size() - 1, rows = values_.rows(), width = values_.cols();
+    const std::string T = w.local(), V = w.local(), c = w.field(&cursor_, "long"), t = w.time();
+    auto at = [&](const std::string& row, Eigen::Index j) { return V + "[" + row + " + " + std::to_string(j * rows) + "]"; };
+    const std::string L = std::to_string(last);
+    w.line("const double* " + T + " = " + w.field(&tp_, "const double*") + ";");
+    w.line("const double* " + V + " = " + w.field(&vp_, "const double*") + ";");
+    std::string first, end;
+    for (Eigen::Index j = 0; j < width; ++j) {
+      first += w.out(0, static_cast<int>(j)) + " = " + at("0", j) + "; ";
+      end += w.out(0, static_cast<int>(j)) + " = " + at(L, j) + "; ";
+    }
+    w.line("if (" + t + " <= " + T + "[0] || " + L + " == 0) { " + first + "}");
+    w.line("else if (" + t + " >= " + T + "[" + L + "]) { " + end + "}");
+    w.line("else {");
+    w.line("  while (" + c + " + 1 < " + L + " && " + t + " >= " + T + "[" + c + " + 1]) ++" + c + ";");
+    w.line("  while (" + c + " > 0 && " + t + " < " + T + "[" + c + "]) --" + c + ";");
+    const std::string i = w.local();
+    w.line("  const long " + i + " = " + c + ";");
+    if (!linear_) {
+      for (Eigen::Index j = 0; j < width; ++j) w.line("  " + w.out(0, static_cast<int>(j)) + " = " + at(i, j) + ";");
+    } else {
+      const std::string f = w.local();
+      w.line("  const double " + f + " = (" + t + " - " + T + "[" + i + "]) / (" + T + "[" + i + " + 1] - " + T + "[" + i + "]);");
+      for (Eigen::Index j = 0; j < width; ++j)
+        w.line("  " + w.out(0, static_cast<int>(j)) + " = " + at(i, j) + " + " + f + " * (" + at(i + " + 1", j) + " - " +
+               at(i, j) + ");");
+    }
+    w.line("}");
+    return true;
+  }
 
   void output(const StepContext& ctx) override {
     double* y = outData(0);
@@ -167,6 +204,8 @@ class Table final : public Block, public Memoryless {
   Eigen::MatrixXd values_;  // one row per time, one column per output element
   bool linear_ = true;
   Eigen::Index cursor_ = 0;
+  const double* tp_ = nullptr;  // times_ and values_ (column-major), for writeCode
+  const double* vp_ = nullptr;
 };
 
 }  // namespace

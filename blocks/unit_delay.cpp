@@ -5,7 +5,7 @@
 namespace superblock::stdblocks {
 namespace {
 
-class UnitDelay final : public Block {
+class UnitDelay final : public Block, public GeneratesCode {
  public:
   explicit UnitDelay(const Params& p) : x0_(p.vector("x0")), where_(p.blockLocation()) {
     if (x0_.size() == 0) p.fail("x0", "x0 is empty; give a scalar or one value per element");
@@ -27,6 +27,11 @@ class UnitDelay final : public Block {
     out(0) = xd();  // held until the first hit (a sample offset delays it)
   }
   void output(const StepContext&) override { out(0) = xd(); }
+  bool writeCode(Method m, CodeWriter& w) override {
+    if (m == Method::Derivatives) return false;
+    for (int i = 0; i < n_; ++i) w.line(m == Method::Output ? w.out(0, i) + " = " + w.xd(i) + ";" : w.xd(i) + " = " + w.in(0, i) + ";");
+    return true;
+  }
   void update(const StepContext&) override { xd() = in(0); }
 
  private:

@@ -14,7 +14,8 @@ target_link_libraries(superblock_core PRIVATE ${CMAKE_DL_LIBS})
 # every exported function; clang's does not).
 target_compile_options(superblock_core PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)
 target_compile_definitions(superblock_core PRIVATE
-  SUPERBLOCK_PLUGIN_RELDIR="${SUPERBLOCK_PLUGIN_RELDIR}")
+  SUPERBLOCK_PLUGIN_RELDIR="${SUPERBLOCK_PLUGIN_RELDIR}"
+  SUPERBLOCK_CXX_COMPILER="${CMAKE_CXX_COMPILER}")
 install(TARGETS superblock_core EXPORT SuperblockTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -17,6 +17,9 @@ int runCommand(const QStringList& args) {
   addPluginOptions(parser);
   parser.addOption({"out", "Output folder (default: out/<diagram name>).", "DIR"});
   parser.addOption({"format", "Signal file: csv (signals.csv, default) or mat (signals.mat, MATLAB/Octave).", "csv|mat"});
+  parser.addOption({"accelerate", "Accelerator mode: compile the diagram's passes to native code with the C++ "
+                                  "compiler ($SUPERBLOCK_CXX, else the build's), cached per diagram; the same "
+                                  "signals, bit for bit."});
   parser.addOption({"quiet", "Print nothing but errors."});
   int code = kExitOk;
   if (!parse(parser, args, code)) return code;
@@ -34,6 +37,12 @@ int runCommand(const QStringList& args) {
     loadAllPlugins(registry, parser);
     const DiagramNode diagram = loadDiagram(file, registry, options);
     std::unique_ptr<Model> model = compile(diagram, registry);
+    if (parser.isSet("accelerate")) {
+      const AccelerateReport a = accelerate(*model);
+      if (!parser.isSet("quiet"))
+        std::cout << "accelerated: " << a.inlined << " block methods inlined, " << a.called << " called, "
+                  << (a.cached ? "cached " : "compiled ") << a.library << "\n";
+    }
     const RunResult result = simulate(*model);
 
     std::vector<std::string> command_line;

@@ -1,4 +1,5 @@
 #include "superblock/block.hpp"
+#include "superblock/codegen.hpp"
 #include "superblock/internal_state.hpp"
 #include "superblock/step_hints.hpp"
 
@@ -70,4 +71,6 @@ void Block::bindStates(double* x, double* dx, double* xd) {
 namespace superblock {
 InternalState::~InternalState() = default;
 StepHints::~StepHints() = default;
+CodeWriter::~CodeWriter() = default;
+GeneratesCode::~GeneratesCode() = default;
 }  // namespace superblock

@@ -27,6 +27,7 @@ const char* toString(ErrorCode code) {
     case ErrorCode::Usage: return "usage";
     case ErrorCode::Numerical: return "numerical";
     case ErrorCode::BlockFailure: return "block-failure";
+    case ErrorCode::Accelerator: return "accelerator";
     case ErrorCode::Internal: return "internal";
   }
   return "unknown";

@@ -10,6 +10,7 @@
 
 #include <sys/mman.h>
 
+#include "accelerate.hpp"
 #include "simulate_internal.hpp"
 #include "superblock/engine.hpp"
 
@@ -56,13 +57,19 @@ Error blockFailure(const Model& m, int block, double t, const std::exception& e)
 // The first non-finite signal element, as an Error naming its block and port; nullopt if none.
 std::optional<Error> checkFinite(const Model& m, double t) {
   const std::vector<double>& s = m.signalBuffer();
-  // Fast path, every major step: x * 0 is 0 for every finite x and NaN for Inf and NaN, so one
-  // vectorised sum (Eigen's redux; allFinite() is not vectorised) tells whether all are finite. The
-  // element is located only on failure. Between hits of the discrete rates only the signals
-  // written at every step can have changed.
+  // Fast path, every major step: a sum with a NaN or an Inf among its terms is not finite, so
+  // one vectorised sum (Eigen's redux; allFinite() is not vectorised) passes all-finite signals.
+  // A sum that overflows is not finite either: the scan below then finds nothing and passes them.
+  // Between hits of the discrete rates only the signals written at every step can have changed.
+  // An accelerated plan sums what it writes as it goes: reloading the elements it has just stored
+  // one by one as 16-byte vectors stalls (a load spanning two pending stores is not forwarded).
   const std::size_t n = m.rateHit() ? s.size() : m.everyStepSignals();
-  const Eigen::Map<const Eigen::ArrayXd> written(s.data(), static_cast<Eigen::Index>(n));
-  if ((written * 0.0).sum() == 0.0) return std::nullopt;
+  const auto len = static_cast<Eigen::Index>(n);
+  const double sum = m.accelerated() ? m.accelerated()->writtenSum()
+                     : reinterpret_cast<std::uintptr_t>(s.data()) % 16 == 0
+                         ? Eigen::Map<const Eigen::ArrayXd, Eigen::Aligned16>(s.data(), len).sum()
+                         : Eigen::Map<const Eigen::ArrayXd>(s.data(), len).sum();
+  if (std::isfinite(sum)) return std::nullopt;
   std::size_t bad = 0;
   for (; bad < s.size(); ++bad)
     if (!std::isfinite(s[bad])) break;
@@ -108,6 +115,7 @@ RunResult simulate(Model& m) {
   const std::size_t rows = static_cast<std::size_t>(N / every + 1);
   allocateSamples(r.samples, rows * ncol);
   std::size_t logged = 0;
+  std::int64_t until_log = 1;  // steps to the next log row
 
   const double h = m.baseStep();
   const std::vector<double>& sig = m.signalBuffer();
@@ -130,7 +138,8 @@ RunResult simulate(Model& m) {
         break;
       }
       t_end = t;
-      if (n % every == 0) {
+      if (--until_log == 0) {  // n % every == 0, without a division per step
+        until_log = every;
         double* row = r.samples.data() + logged * ncol;
         row[0] = t;
         for (std::size_t c = 0; c < offsets.size(); ++c) row[c + 1] = sig[offsets[c]];

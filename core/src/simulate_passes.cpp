@@ -2,6 +2,7 @@
 // These walk precomputed index lists only: no lookups, no allocation.
 #include <algorithm>
 
+#include "accelerate.hpp"
 #include "simulate_internal.hpp"
 #include "superblock/model.hpp"
 
@@ -23,6 +24,7 @@ void Model::initialize() {
   std::fill(dx_.begin(), dx_.end(), 0.0);
   std::fill(xd_.begin(), xd_.end(), 0.0);
   current_ = -1;
+  if (accelerated_) accelerated_->clearCurrent();
   for (int i : order_) {
     ModelBlock& b = blocks_[i];
     current_ = i;
@@ -50,6 +52,15 @@ void Model::markDueRates(std::int64_t tick) {
 
 
 void Model::outputs(const StepContext& ctx) {
+  if (ctx.major && accelerated_) {
+    try {
+      rate_hit_ = accelerated_->outputs(x_, ctx.t, ctx.tick);  // marks the due rates itself
+    } catch (...) {
+      current_ = accelerated_->current();
+      throw;
+    }
+    return;
+  }
   if (ctx.major) {
     markDueRates(ctx.tick);
     walkPass(major_list_, current_, [&](const PassEntry& e) { return due(e, ctx.tick); },
@@ -61,6 +72,16 @@ void Model::outputs(const StepContext& ctx) {
 }
 
 void Model::updates(const StepContext& ctx) {
+  if (accelerated_) {
+    if (accelerated_->marked() != ctx.tick) markDueRates(ctx.tick);
+    try {
+      accelerated_->updates(x_, ctx.t, ctx.tick);
+    } catch (...) {
+      current_ = accelerated_->current();
+      throw;
+    }
+    return;
+  }
   markDueRates(ctx.tick);
   walkPass(update_list_, current_, [&](const PassEntry& e) { return due(e, ctx.tick); },
        [&](const PassEntry& e) { e.block->update(ctx); });

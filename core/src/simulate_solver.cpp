@@ -13,6 +13,7 @@
 #include <boost/numeric/odeint/stepper/runge_kutta4.hpp>
 #include <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp>
 
+#include "accelerate.hpp"
 #include "simulate_internal.hpp"
 
 namespace superblock {
@@ -46,7 +47,8 @@ struct StagePass {
     int index;  // into Model::blocks()
   };
   std::vector<Entry> entries;
-  explicit StagePass(Model& m) {
+  const AcceleratedPlan* plan;  // its stage function replaces the entries when present
+  explicit StagePass(Model& m) : plan(m.accelerated()) {
     std::vector<int> index;
     if (g_prune) {
       index = stageBlocks(m);
@@ -67,6 +69,7 @@ struct Stages {
   int* stage_block;
   void operator()(const State& x, State& dxdt, double t) const {
     *stage_t = t;
+    if (pass->plan) return accelerated(*pass->plan, x, dxdt, t);
     copyStates(x, model->continuousStates());
     const StepContext ctx{t, false, tick};
     *stage_block = -1;  // set to the block if its output() throws
@@ -76,6 +79,22 @@ struct Stages {
     const std::vector<double>& dx = model->stateDerivatives();
     copyStates(dx, dxdt);
   }
+  // The plan's compiled stage: on odeint's vectors when no called block reads X or dX.
+  void accelerated(const AcceleratedPlan& plan, const State& x, State& dxdt, double t) const {
+    *stage_block = -1;
+    try {
+      if (plan.direct()) {
+        plan.stage(x.data(), dxdt.data(), t, tick);
+        return;
+      }
+      copyStates(x, model->continuousStates());
+      plan.stage(model->continuousStates().data(), model->stateDerivatives().data(), t, tick);
+      copyStates(model->stateDerivatives(), dxdt);
+    } catch (...) {
+      *stage_block = plan.current();
+      throw;
+    }
+  }
 };
 
 template <class Stepper>
@@ -84,6 +103,11 @@ class FixedStep final : public Integrator {
   explicit FixedStep(Model& m) : m_(m), pass_(m), xs_(m.continuousStates()) { stepper_.adjust_size(xs_); }
   void advance(double t, double h, std::int64_t tick) override {
     std::vector<double>& x = m_.continuousStates();
+    if (pass_.plan && pass_.plan->stepsItself()) {  // the accelerated plan's own rk4 / euler step
+      stage_t_ = t;
+      pass_.plan->step(x, t, h, tick);
+      return;
+    }
     copyStates(x, xs_);
     stepper_.do_step(Stages{&m_, &pass_, tick, &stage_t_, &stage_block_}, xs_, t, h);
     copyStates(xs_, x);

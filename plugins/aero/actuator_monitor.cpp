@@ -12,7 +12,7 @@
 namespace superblock::aero {
 namespace {
 
-class ActuatorMonitor final : public Block {
+class ActuatorMonitor final : public Block, public GeneratesCode {
  public:
   explicit ActuatorMonitor(const Params& p)
       : rate_limit_in_(p.vector("rate_limit")),
@@ -47,12 +47,46 @@ class ActuatorMonitor final : public Block {
     n_ = inputWidth(0);
     rate_limit_ = rate_limit_in_.size() == 1 ? Eigen::VectorXd::Constant(n_, rate_limit_in_(0))
                                              : rate_limit_in_;
-    max_abs_pos_ = max_abs_rate_ = Eigen::VectorXd::Zero(n_);
-    max_pos_ = Eigen::VectorXd::Constant(n_, -HUGE_VAL);
-    min_pos_ = Eigen::VectorXd::Constant(n_, HUGE_VAL);
-    time_pos_ = time_rate_ = Eigen::VectorXd::Zero(n_);
-    at_pos_ = at_rate_ = Eigen::VectorXi::Zero(n_);
+    // setZero/setConstant keep the storage of an earlier run (same n): writeCode's fields stay valid.
+    max_abs_pos_.setZero(n_);
+    max_abs_rate_.setZero(n_);
+    max_pos_.setConstant(n_, -HUGE_VAL);
+    min_pos_.setConstant(n_, HUGE_VAL);
+    time_pos_.setZero(n_);
+    time_rate_.setZero(n_);
+    at_pos_.setZero(n_);
+    at_rate_.setZero(n_);
     started_ = false;
+  }
+
+  // update() statement for statement, per element.
+  bool writeCode(Method m, CodeWriter& w) override {
+    if (m == Method::Output) {
+      w.line("/* output() does nothing */");
+      return true;
+    }
+    if (m != Method::Update) return false;
+    const std::string started = w.field(&started_, "bool"), t_prev = w.field(&t_prev_, "double");
+    const std::string dt = w.local();
+    w.line("const double " + dt + " = " + started + " ? " + w.time() + " - " + t_prev + " : 0.0;");
+    for (int i = 0; i < n_; ++i) {
+      auto f = [&](auto& v, const char* type) { return w.field(&v(i), type); };
+      const std::string pos = w.in(0, i), rate = w.in(1, i), ap = f(at_pos_, "int"), ar = f(at_rate_, "int");
+      w.line(f(time_pos_, "double") + " += " + ap + " * " + dt + ";");
+      w.line(f(time_rate_, "double") + " += " + ar + " * " + dt + ";");
+      const std::string map = f(max_abs_pos_, "double"), mar = f(max_abs_rate_, "double");
+      const std::string mp = f(max_pos_, "double"), np = f(min_pos_, "double");
+      w.line(map + " = std::max(" + map + ", std::abs(" + pos + "));");
+      w.line(mar + " = std::max(" + mar + ", std::abs(" + rate + "));");
+      w.line(mp + " = std::max(" + mp + ", " + pos + ");");
+      w.line(np + " = std::min(" + np + ", " + pos + ");");
+      w.line(ap + " = " + pos + " >= " + w.in(2, i) + " - " + w.number(pos_tol_) + " || " + pos + " <= " + w.in(3, i) +
+             " + " + w.number(pos_tol_) + ";");
+      w.line(ar + " = std::abs(" + rate + ") >= " + w.number(rate_limit_(i)) + " * (1.0 - " + w.number(rate_tol_) + ");");
+    }
+    w.line(t_prev + " = " + w.time() + ";");
+    w.line(started + " = true;");
+    return true;
   }
 
   void output(const StepContext&) override {}

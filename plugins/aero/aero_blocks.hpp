@@ -1,6 +1,7 @@
 // Registration functions of the aero plugin, one per block type (one file each).
 #pragma once
 
+#include "superblock/codegen.hpp"
 #include "superblock/registry.hpp"
 
 namespace superblock::aero {

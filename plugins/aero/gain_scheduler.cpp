@@ -3,6 +3,7 @@
 // Mach 0.3 at t = 6 s) and linear ramps between conditions (slow parameter change).
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "aero_blocks.hpp"
@@ -18,7 +19,7 @@ struct Segment {
   Eigen::Index from, to;
 };
 
-class GainScheduler final : public Block, public StepHints {
+class GainScheduler final : public Block, public StepHints, public GeneratesCode {
  public:
   explicit GainScheduler(const Params& p) {
     const bool has_file = p.given("file"), has_values = p.given("values");
@@ -91,6 +92,18 @@ class GainScheduler final : public Block, public StepHints {
     cursor_ = 0;
     written_ = -1;
     h_ = ctx.base_step;
+    next_tick_ = std::numeric_limits<long>::min();
+    last_tick_ = std::numeric_limits<long>::min();
+  }
+
+  // The call only at the ticks at which the output may change (next_tick_, kept by output()):
+  // between them output() would find its written values current and return. A tick before the
+  // last call's (a pass re-run at an earlier time) always calls.
+  bool writeCode(Method m, CodeWriter& w) override {
+    if (m != Method::Output || !w.major()) return false;
+    w.callSelfWhen(w.tick() + " >= " + w.field(&next_tick_, "long") + " || " + w.tick() + " < " +
+                   w.field(&last_tick_, "long"));
+    return true;
   }
 
   bool needsUpdate() const override { return false; }
@@ -126,6 +139,7 @@ class GainScheduler final : public Block, public StepHints {
     // The same segment at the same end of its blend writes the same values again: skip that (the
     // buffer is only ours). During a ramp lambda moves, so nothing is skipped.
     const Eigen::Index key = lambda == 1.0 ? 2 * cursor_ + 1 : lambda == 0.0 ? 2 * cursor_ : -1;
+    noteNextChange(ctx.tick, t);
     if (key >= 0 && key == written_) return;
     written_ = key;
     double* y = outData(0);
@@ -139,6 +153,25 @@ class GainScheduler final : public Block, public StepHints {
   std::vector<Segment> segments_;
   Eigen::Index initial_ = 0;
   Eigen::Index cursor_ = 0;  // number of segments started
+  long next_tick_ = 0;  // no change of the output before this major step (writeCode)
+  long last_tick_ = 0;  // the tick of the last call
+  // The first tick at which output() may write again: the next one during a ramp, else the first
+  // tick whose t_ref can reach the next segment's start (one early, to stay on the safe side).
+  void noteNextChange(std::int64_t tick, double t) {
+    last_tick_ = tick;
+    const bool ramping = cursor_ > 0 && segments_[cursor_ - 1].t_end > segments_[cursor_ - 1].t_start &&
+                         !(t >= segments_[cursor_ - 1].t_end);
+    if (ramping || !(h_ > 0.0)) {
+      next_tick_ = tick + 1;
+      return;
+    }
+    if (cursor_ >= static_cast<Eigen::Index>(segments_.size())) {
+      next_tick_ = std::numeric_limits<long>::max();
+      return;
+    }
+    const double first = std::floor((segments_[cursor_].t_start - 1e-6 * h_) / h_) - 1.0;
+    next_tick_ = std::max<long>(tick + 1, first < 9e18 ? static_cast<long>(first) : std::numeric_limits<long>::max());
+  }
   Eigen::Index written_ = -1;  // 2 * cursor + (lambda == 1) of the values written; -1: none, a ramp
   double h_ = 0.0;           // base step (s)
 };

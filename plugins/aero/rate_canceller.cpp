@@ -10,7 +10,7 @@
 namespace superblock::aero {
 namespace {
 
-class RateCanceller final : public Block {
+class RateCanceller final : public Block, public GeneratesCode {
  public:
   explicit RateCanceller(const Params& p) : where_(p.blockLocation()) {
     addInput("rate", -1, "incoming surface rate");
@@ -53,6 +53,22 @@ class RateCanceller final : public Block {
       const bool stop = (pos[i] >= up[i] && rate[i] > 0.0) || (pos[i] <= lo[i] && rate[i] < 0.0);
       c[i] = stop ? -rate[i] : 0.0;
     }
+  }
+
+  bool writeCode(Method m, CodeWriter& w) override {
+    if (m == Method::Output) {
+      for (int i = 0; i < n_; ++i) {
+        const std::string rate = w.in(0, i), pos = w.in(1, i);
+        w.line(w.out(0, i) + " = ((" + pos + " >= " + w.in(2, i) + " && " + rate + " > 0.0) || (" + pos +
+               " <= " + w.in(3, i) + " && " + rate + " < 0.0)) ? -" + rate + " : 0.0;");
+      }
+      return true;
+    }
+    if (m != Method::Update) return false;
+    std::string any = "false";
+    for (int i = 0; i < n_; ++i) any += " || " + w.out(0, i) + " != 0.0";
+    w.line("if (" + any + ") ++" + w.field(&cancelling_, "long") + ";");
+    return true;
   }
 
   void update(const StepContext&) override {

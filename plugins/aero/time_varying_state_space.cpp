@@ -5,6 +5,7 @@
 #include "aero_blocks.hpp"
 #include "aero_util.hpp"
 #include "superblock/small_product.hpp"
+#include "superblock/codegen.hpp"
 #include "superblock/step_hints.hpp"
 
 namespace superblock::aero {
@@ -12,7 +13,7 @@ namespace {
 
 using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
-class TimeVaryingStateSpace final : public Block, public StepHints {
+class TimeVaryingStateSpace final : public Block, public StepHints, public GeneratesCode {
  public:
   explicit TimeVaryingStateSpace(const Params& p)
       : C_(p.matrix("C")), where_(p.blockLocation()) {
@@ -59,6 +60,30 @@ class TimeVaryingStateSpace final : public Block, public StepHints {
   }
 
   bool needsUpdate() const override { return false; }
+
+  // The 4x2 kernels, in the order Eigen's fixed-size lazy products sum (SSE2, no FMA): y_i =
+  // ((C_i0 x0 + C_i1 x1) + C_i2 x2) + C_i3 x3 (column-major C, vectorised over rows); dx_i =
+  // (A_i0 x0 + A_i2 x2) + (A_i1 x1 + A_i3 x3) (row-major A, pairwise over two lanes), then
+  // dx_i + (B_i0 u0 + B_i1 u1). tests/perf checks the accelerated flagship bit for bit.
+  bool writeCode(Method m, CodeWriter& w) override {
+    if (!fixed_) return false;
+    if (m == Method::Output) {
+      for (int i = 0; i < 2; ++i) {
+        std::string s = "(" + w.number(C_(i, 0)) + " * " + w.x(0) + ")";
+        for (int j = 1; j < 4; ++j) s = "(" + s + " + " + w.number(C_(i, j)) + " * " + w.x(j) + ")";
+        w.line(w.out(0, i) + " = " + s + ";");
+      }
+      for (int k = 0; k < 4; ++k) w.line(w.out(1, k) + " = " + w.x(k) + ";");
+      return true;
+    }
+    if (m != Method::Derivatives) return false;
+    auto a = [&](int i, int j) { return "(" + w.in(1, 4 * i + j) + " * " + w.x(j) + ")"; };
+    auto b = [&](int i, int j) { return "(" + w.in(2, 2 * i + j) + " * " + w.in(0, j) + ")"; };
+    for (int i = 0; i < 4; ++i)
+      w.line(w.dx(i) + " = ((" + a(i, 0) + " + " + a(i, 2) + ") + (" + a(i, 1) + " + " + a(i, 3) + ")) + (" +
+             b(i, 0) + " + " + b(i, 1) + ");");
+    return true;
+  }
 
   void output(const StepContext&) override {
     if (fixed_) return outputFixed<4, 2>();

@@ -40,6 +40,26 @@ TEST(Cli, RunWritesSignalsAndManifestMatchingTheAnalyticStepResponse) {
   EXPECT_FALSE(manifest["plugins"].empty());
 }
 
+// --accelerate writes the same signals.csv, byte for byte, and says what it compiled; a missing
+// compiler is invalid input (exit 2) naming it.
+TEST(Cli, AccelerateWritesTheSameSignals) {
+  const auto plain = sbtest::scratchDir("cli_plain"), fast = sbtest::scratchDir("cli_accelerated");
+  const std::string diagram = kExamples + "second_order_step.json";
+  const std::string cache = "SUPERBLOCK_CACHE_DIR=" + (fast / "cache").string() + " ";
+  ASSERT_EQ(sbtest::superblock("run " + diagram + " --quiet --out " + plain.string()).exit_code, 0);
+  const auto r = sbtest::shell(cache + SUPERBLOCK_CLI " run " + diagram + " --accelerate --out " + fast.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("accelerated: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find((fast / "cache" / "accelerator").string()), std::string::npos) << r.output;
+  const auto a = sbtest::readCsv(plain / "signals.csv"), b = sbtest::readCsv(fast / "signals.csv");
+  EXPECT_EQ(a.header, b.header);
+  EXPECT_EQ(a.rows, b.rows);
+  const auto bad = sbtest::shell(cache + "SUPERBLOCK_CXX=/nonexistent/cxx " SUPERBLOCK_CLI " run " + diagram +
+                                 " --accelerate --quiet --out " + fast.string());
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("cannot run the C++ compiler '/nonexistent/cxx'"), std::string::npos) << bad.output;
+}
+
 TEST(Cli, ClosedLoopWithDiscreteSuperblockSettlesOnTheCommand) {
   // Integral action drives the loop error to zero: the closed loop ends at the commanded 2.0.
   const auto dir = sbtest::scratchDir("cli_loop");

@@ -6,5 +6,8 @@ superblock_add_test(engine_tests SOURCES
   test_simulate.cpp
   test_run_output.cpp
   test_loaded.cpp)
+# Accelerator mode: compiles generated code with the system compiler; the build's plugins.
+superblock_add_test(accelerate_tests SOURCES test_accelerate.cpp
+  PLUGINS superblock_std superblock_aero superblock_adaptive)
 # Replaces the global operator new to count allocations: its own executable.
 superblock_add_test(engine_alloc_tests SOURCES test_no_alloc.cpp)

@@ -43,6 +43,28 @@ struct RunResult {
 // the run with complete == false and error set, keeping every sample computed so far.
 RunResult simulate(Model& model);
 
+// Accelerator mode (as Simulink's): writes the model's passes as C++, with the statements of every
+// block that implements GeneratesCode (codegen.hpp) inlined in plan order and calls for the others,
+// compiles it with the C++ compiler ($SUPERBLOCK_CXX, else the one the engine was built with) into
+// a shared library cached under $SUPERBLOCK_CACHE_DIR/accelerator (else
+// $XDG_CACHE_HOME/superblock/accelerator, ~/.cache/superblock/accelerator), loads it, and from
+// then on simulate() runs it. The signals are the same, bit for bit, as without it. One library
+// per diagram structure: numbers are read from tables, so sweep cases share it. Calls
+// Model::initialize(). Throws Error(Accelerator) when the compiler is missing or fails (naming it
+// and the generated source) or the library cannot be loaded.
+struct AccelerateReport {
+  int inlined = 0;      // block methods whose statements were inlined
+  int called = 0;       // block methods called through their virtual method
+  std::string library;  // the compiled plan
+  bool cached = false;  // it was already in the cache (no compiler run)
+};
+struct AccelerateOptions {
+  // Numbers (gains, limits) as literals in the code, which the compiler may fold; off, they are
+  // read from a table, and diagrams that differ only in numbers share one library (sweeps).
+  bool inline_numbers = true;
+};
+AccelerateReport accelerate(Model& model, const AccelerateOptions& options = {});
+
 // Write DIR/signals.csv and DIR/run.json (creating DIR). Throws Error(Io).
 void writeRun(const std::filesystem::path& dir, const DiagramNode& diagram, const Model& model,
               const RunResult& result, const Registry& registry,

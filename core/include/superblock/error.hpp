@@ -28,6 +28,7 @@ enum class ErrorCode {
   Usage,             // bad command-line use
   Numerical,         // NaN or Inf in a signal during the run
   BlockFailure,      // a block threw during the run
+  Accelerator,       // the accelerated plan could not be generated, compiled or loaded
   Internal,          // a bug in Superblock
 };
 

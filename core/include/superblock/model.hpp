@@ -35,6 +35,8 @@
 
 namespace superblock {
 
+class AcceleratedPlan;  // core/src/accelerate.hpp: made by accelerate() (engine.hpp)
+
 // One executing block of the flattened diagram.
 struct ModelBlock {
   std::string path;    // full path, e.g. "ctrl/k1"
@@ -153,9 +155,13 @@ class Model {
   void derivatives(const StepContext& ctx);
   // The block whose method threw out of the last pass (to attribute the exception); -1 if none.
   int currentBlock() const { return current_; }
+  // The accelerated plan (accelerate(), engine.hpp), or null. When present, the major-step
+  // outputs and the updates run its compiled functions, and so do simulate()'s solver stages.
+  AcceleratedPlan* accelerated() const { return accelerated_.get(); }
 
  private:
   friend class Compiler;
+  friend class Accelerator;
 
   SimulationSpec sim_;
   std::int64_t final_tick_ = 0;
@@ -196,6 +202,7 @@ class Model {
   std::vector<double> xd_;
   std::vector<LogColumn> log_columns_;
   int current_ = -1;
+  std::shared_ptr<AcceleratedPlan> accelerated_;
 };
 
 }  // namespace superblock

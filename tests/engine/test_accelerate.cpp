@@ -1,0 +1,234 @@
+// Accelerator mode (accelerate(), core/src/accelerate.cpp): the generated and compiled plan gives
+// the interpreted plan's samples and metrics bit for bit, on the thesis scenarios with each solver
+// (rk4 and euler step themselves; dopri5 runs odeint on the generated stage), with noise, with
+// blocks that write no code; a failing block and a non-finite signal are reported as without it;
+// the library is cached and shared by diagrams that differ only in numbers; a missing or failing
+// compiler is a clear Error(Accelerator).
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "build_registry.hpp"
+#include "test_blocks.hpp"
+#include "superblock/diagram.hpp"
+#include "superblock/engine.hpp"
+#include "superblock/model.hpp"
+
+namespace {
+
+using nlohmann::json;
+using namespace superblock;
+
+namespace fs = std::filesystem;
+
+const Registry& registry() { return testsupport::buildRegistry(); }
+fs::path thesis() { return fs::path(SUPERBLOCK_SOURCE_DIR) / "diagrams" / "thesis"; }
+
+// Each test its own cache, so that "cached" means compiled by this test.
+class Accelerate : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    cache_ = fs::path(SUPERBLOCK_BINARY_DIR) / "test-scratch" /
+             ("accelerator-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(cache_);
+    ::setenv("SUPERBLOCK_CACHE_DIR", cache_.c_str(), 1);
+  }
+  void TearDown() override {
+    ::unsetenv("SUPERBLOCK_CACHE_DIR");
+    ::unsetenv("SUPERBLOCK_CXX");
+  }
+  fs::path cache_;
+};
+
+std::unique_ptr<Model> load(const json& doc, const fs::path& as_file) {
+  return compile(loadDiagram(doc, as_file, registry(), {}), registry());
+}
+std::unique_ptr<Model> loadFile(const fs::path& file) { return compile(loadDiagram(file, registry(), {}), registry()); }
+
+json scenario(const std::string& base, const std::string& solver, double t_final) {
+  return {{"format", "superblock/1"}, {"extends", base}, {"name", "accelerated_" + solver},
+          {"simulation", {{"solver", solver}, {"t_final", t_final}}}};
+}
+
+void expectSameRun(const RunResult& fast, const RunResult& ref) {
+  ASSERT_TRUE(ref.complete) << (ref.error ? ref.error->what() : "");
+  ASSERT_TRUE(fast.complete) << (fast.error ? fast.error->what() : "");
+  ASSERT_EQ(fast.columns, ref.columns);
+  ASSERT_EQ(fast.samples.size(), ref.samples.size());
+  std::size_t differ = 0, first = ref.samples.size();
+  for (std::size_t i = 0; i < ref.samples.size(); ++i)
+    if (std::memcmp(&fast.samples[i], &ref.samples[i], sizeof(double)) != 0) differ += 1, first = std::min(first, i);
+  EXPECT_EQ(differ, 0u) << "first at row " << first / ref.columns.size() << ", column "
+                        << (differ ? ref.columns[first % ref.columns.size()] : "");
+  EXPECT_EQ(fast.metrics, ref.metrics);
+}
+
+// Interpreted, then accelerated, the same compiled diagram twice.
+void expectSameAccelerated(const json& doc, const fs::path& as_file, int* steps_itself = nullptr) {
+  auto ref = load(doc, as_file);
+  auto fast = load(doc, as_file);
+  const AccelerateReport rep = accelerate(*fast);
+  EXPECT_GT(rep.inlined, 0);
+  EXPECT_TRUE(fs::exists(rep.library)) << rep.library;
+  const RunResult a = simulate(*ref);
+  const RunResult b = simulate(*fast);
+  expectSameRun(b, a);
+  // A second run of the same accelerated model (initialize() again, the plan's tables kept).
+  expectSameRun(simulate(*fast), a);
+  if (steps_itself) *steps_itself = rep.called;
+}
+
+class AccelerateSolvers : public Accelerate, public ::testing::WithParamInterface<std::string> {};
+
+TEST_P(AccelerateSolvers, FlagshipBitForBit) {
+  expectSameAccelerated(scenario("adaptive_parameter_change.json", GetParam(), 7.0),
+                        thesis() / "scenarios" / "accelerated_test.json");
+}
+
+TEST_P(AccelerateSolvers, NoisyScaledScenarioBitForBit) {
+  expectSameAccelerated(scenario("adaptive_parameter_change_noise_0.00181_scaled.json", GetParam(), 7.0),
+                        thesis() / "scenarios" / "accelerated_noise_test.json");
+}
+
+TEST_P(AccelerateSolvers, FixedGainScenarioBitForBit) {
+  expectSameAccelerated(scenario("fixed_gain_parameter_change.json", GetParam(), 7.0),
+                        thesis() / "scenarios" / "accelerated_fixed_test.json");
+}
+
+INSTANTIATE_TEST_SUITE_P(Solvers, AccelerateSolvers, ::testing::Values("rk4", "euler", "dopri5"));
+
+// A block without GeneratesCode in the stage (a matrix Gain) makes the stage call it, on the
+// model's X: still bit for bit.
+TEST_F(Accelerate, CalledStageBlockBitForBit) {
+  const json doc = {
+      {"format", "superblock/1"}, {"name", "called"},
+      {"simulation", {{"t_final", 2.0}, {"step", 0.001}}},
+      {"blocks", {{{"id", "src"}, {"type", "Sine"}, {"params", {{"amplitude", {1.0, 0.5}}, {"frequency", 2.0}}}},
+                  {{"id", "k"}, {"type", "Gain"}, {"params", {{"K", json::parse("[[1, 2], [-3, 0.5]]")}}}},
+                  {{"id", "sum"}, {"type", "Sum"}, {"params", {{"signs", "+-"}}}},
+                  {{"id", "int"}, {"type", "Integrator"}, {"params", {{"x0", {0.1, -0.2}}, {"lower", -0.3}, {"upper", 0.3}}}},
+                  {{"id", "sat"}, {"type", "Saturation"}, {"params", {{"lower", -0.25}, {"upper", 0.2}}}}}},
+      {"connections", json::array({json::array({"src.y", "sum.u1"}), json::array({"int.y", "k.u"}),
+                                   json::array({"k.y", "sum.u2"}), json::array({"sum.y", "sat.u"}),
+                                   json::array({"sat.y", "int.u"})})},
+      {"log", json::array({{{"signal", "int.y"}}, {{"signal", "sat.y"}}, {{"signal", "k.y"}}})}};
+  int called = 0;
+  expectSameAccelerated(doc, thesis() / "called_test.json", &called);
+  EXPECT_GT(called, 0);  // the matrix Gain and the two-state Integrator are called
+}
+
+// The library is compiled once: a second model of the same diagram finds it in the cache. With
+// tunable numbers, a diagram that differs only in a gain shares the library and still computes
+// with its own gain.
+TEST_F(Accelerate, CachedAndSharedByNumbers) {
+  auto doc = [](double k) {
+    return json{{"format", "superblock/1"}, {"name", "shared"},
+                {"simulation", {{"t_final", 1.0}, {"step", 0.01}}},
+                {"blocks", {{{"id", "c"}, {"type", "Constant"}, {"params", {{"value", 2.0}}}},
+                            {{"id", "g"}, {"type", "Gain"}, {"params", {{"K", k}}}},
+                            {{"id", "i"}, {"type", "Integrator"}}}},
+                {"connections", json::array({json::array({"c.y", "g.u"}), json::array({"g.y", "i.u"})})},
+                {"log", json::array({{{"signal", "i.y"}}})}};
+  };
+  const fs::path file = thesis() / "shared_test.json";
+  auto a = load(doc(1.5), file), b = load(doc(1.5), file);
+  const AccelerateReport ra = accelerate(*a), rb = accelerate(*b);
+  EXPECT_FALSE(ra.cached);
+  EXPECT_TRUE(rb.cached);
+  EXPECT_EQ(ra.library, rb.library);
+
+  AccelerateOptions tunable;
+  tunable.inline_numbers = false;
+  auto c = load(doc(1.5), file), d = load(doc(-4.0), file);
+  const AccelerateReport rc = accelerate(*c, tunable), rd = accelerate(*d, tunable);
+  EXPECT_EQ(rc.library, rd.library);
+  EXPECT_NE(rc.library, ra.library);
+  EXPECT_TRUE(rd.cached);
+  const RunResult r1 = simulate(*c), r2 = simulate(*d);
+  ASSERT_TRUE(r1.complete && r2.complete);
+  // i(1 s) = K * 2 * 1 s exactly enough for rk4 on a constant input
+  EXPECT_NEAR(r1.samples.back(), 3.0, 1e-12);
+  EXPECT_NEAR(r2.samples.back(), -8.0, 1e-12);
+}
+
+// A non-finite signal ends the accelerated run at the same step, naming the same element.
+TEST_F(Accelerate, NonFiniteSignalNamedAsInterpreted) {
+  const json doc = {
+      {"format", "superblock/1"}, {"name", "overflow"},
+      {"simulation", {{"t_final", 1.0}, {"step", 0.001}}},
+      {"blocks", {{{"id", "s"}, {"type", "Step"}, {"params", {{"time", 0.25}, {"before", {0.0, 0.0, 0.0}}, {"after", {1.0, -1.0, 1e308}}}}},
+                  {{"id", "g"}, {"type", "Gain"}, {"params", {{"K", 10.0}}}},
+                  {{"id", "i"}, {"type", "Integrator"}}}},
+      {"connections", json::array({json::array({"s.y", "g.u"}), json::array({"g.y", "i.u"})})},
+      {"log", json::array({{{"signal", "g.y"}}, {{"signal", "i.y"}}})}};
+  auto ref = load(doc, thesis() / "overflow.json"), fast = load(doc, thesis() / "overflow.json");
+  accelerate(*fast);
+  const RunResult a = simulate(*ref), b = simulate(*fast);
+  ASSERT_FALSE(b.complete);
+  ASSERT_TRUE(a.error && b.error);
+  EXPECT_EQ(b.error->code(), ErrorCode::Numerical);
+  EXPECT_EQ(std::string(b.error->what()), std::string(a.error->what()));
+  EXPECT_NE(b.error->message().find("element 2 of output 'y' of block 'g' (Gain) is Inf at t=0.25"), std::string::npos);
+  EXPECT_EQ(b.rows(), a.rows());
+  EXPECT_EQ(b.samples, a.samples);
+}
+
+// A called block that throws mid-run, at a major step or in derivatives() at a solver stage, is
+// named with its path and the time, as without the plan (test_simulate.cpp's Thrower).
+TEST_F(Accelerate, ThrowingCalledBlockNamedAsInterpreted) {
+  for (bool in_derivatives : {false, true}) {
+    sbtest::DiagramBuilder b;
+    b.block("hot", "Thrower", {{"at", {0.25}}, {"in_derivatives", {in_derivatives ? 1.0 : 0.0}}})
+        .block("k", "Gain", {{"K", {2.0}}})
+        .connect("hot.y", "k.u")
+        .log("k.y", "y")
+        .simulation(1.0, 0.1);
+    const DiagramNode d = b.build();
+    auto ref = compile(d, sbtest::testRegistry()), fast = compile(d, sbtest::testRegistry());
+    accelerate(*fast);
+    const RunResult a = simulate(*ref), r = simulate(*fast);
+    ASSERT_TRUE(a.error && r.error);
+    EXPECT_EQ(r.error->code(), ErrorCode::BlockFailure);
+    EXPECT_EQ(r.error->where().block_path, "hot");
+    EXPECT_EQ(std::string(r.error->what()), std::string(a.error->what()));
+    EXPECT_EQ(r.samples, a.samples);
+  }
+}
+
+TEST_F(Accelerate, MissingCompilerIsAClearError) {
+  ::setenv("SUPERBLOCK_CXX", "/nonexistent/c++", 1);
+  auto m = loadFile(thesis() / "scenarios" / "adaptive_parameter_change.json");
+  try {
+    accelerate(*m);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::Accelerator);
+    EXPECT_NE(std::string(e.what()).find("cannot run the C++ compiler '/nonexistent/c++'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("SUPERBLOCK_CXX"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(m->accelerated(), nullptr);  // the model still runs interpreted
+  EXPECT_TRUE(simulate(*m).complete);
+}
+
+TEST_F(Accelerate, FailingCompilerNamesTheSource) {
+  ::setenv("SUPERBLOCK_CXX", "false", 1);  // runs, exits 1
+  auto m = loadFile(thesis() / "scenarios" / "adaptive_parameter_change.json");
+  try {
+    accelerate(*m);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::Accelerator);
+    const std::string what = e.what();
+    EXPECT_NE(what.find("the C++ compiler 'false' failed on the accelerated plan"), std::string::npos) << what;
+    const std::size_t at = what.find(cache_.string());
+    ASSERT_NE(at, std::string::npos) << what;
+    const std::string path = what.substr(at, what.find(".cpp", at) + 4 - at);
+    EXPECT_TRUE(fs::exists(path)) << path;  // the source is kept for the report
+  }
+}
+
+}  // namespace
