@@ -99,6 +99,8 @@ int sweepCommand(const QStringList& args) {
   parser.addOption({"out", "Output folder (default: out/<sweep file name>).", "DIR"});
   parser.addOption({"resume", "Keep the cases already in DIR/results.csv and run the rest."});
   parser.addOption({"format", "Per-case signal files: csv (default) or mat.", "csv|mat"});
+  parser.addOption({"accelerate", "Run every case in accelerator mode (see run --accelerate); one compiled "
+                                  "library for all the cases of one diagram structure."});
   parser.addOption({"quiet", "No progress display."});
   addPluginOptions(parser);
   int code = kExitOk;
@@ -113,7 +115,8 @@ int sweepCommand(const QStringList& args) {
                                              : fs::path("out") / file.stem();
     const SignalFormat format =
         parser.isSet("format") ? parseSignalFormat(parser.value("format").toStdString()) : SignalFormat::Csv;
-    const sweep::SweepSpec spec = sweep::loadSweep(file);
+    sweep::SweepSpec spec = sweep::loadSweep(file);
+    spec.accelerate = parser.isSet("accelerate");
     Registry registry;
     loadAllPlugins(registry, parser);  // on this thread: the plugins' Qt objects belong to it
     const unsigned threads = threadOption(parser, mpi::launched());

@@ -47,6 +47,8 @@ echo "== bench_sweep"
 flagship=diagrams/thesis/scenarios/adaptive_parameter_change.json
 hyperfine -N --warmup 1 --runs $((reps * 2)) --export-json "$out/cli_flagship.json" \
   "taskset -c 0 $bin/superblock run $flagship --out $out/cli_flagship"
+hyperfine -N --warmup 1 --runs $((reps * 2)) --export-json "$out/cli_flagship_accelerated.json" \
+  "taskset -c 0 $bin/superblock run $flagship --accelerate --out $out/cli_flagship_accelerated"
 
 # ---- peers: the PI loop for $peer_tf simulated seconds ----
 afti=$root/diagrams/thesis/data/afti_f16.json

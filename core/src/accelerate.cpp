@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -374,6 +375,10 @@ class Accelerator {
     const fs::path dir = cacheDir();
     const fs::path lib = dir / ("plan-" + key + ".so");
     std::error_code ec;
+    // One compiler run per library in this process: the threads of a sweep wait for it (other
+    // processes, MPI ranks, may compile it too; the rename below replaces atomically).
+    static std::mutex compiling;
+    const std::lock_guard<std::mutex> lock(compiling);
     plan_->cached = fs::exists(lib, ec);
     if (!plan_->cached) {
       fs::create_directories(dir, ec);

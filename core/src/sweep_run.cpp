@@ -194,6 +194,11 @@ CaseOutcome runCase(const SweepSpec& spec, const Layout& layout, const Registry&
     if (c.seed) options.seed = *c.seed;
     const DiagramNode diagram = loadDiagram(spec.diagram, registry, options);
     std::unique_ptr<Model> model = compile(diagram, registry);
+    if (spec.accelerate) {
+      AccelerateOptions shared;
+      shared.inline_numbers = false;
+      accelerate(*model, shared);
+    }
     const RunResult result = simulate(*model);
     if (!result.complete) {
       status = "incomplete";

@@ -57,6 +57,20 @@ TEST(SweepCli, ResultsAreByteIdenticalOnOneTwoAndFourThreads) {
   }
 }
 
+// --accelerate: the same bytes; the 12 cases (4 grid values of a number) share one library.
+TEST(SweepCli, AcceleratedCasesGiveTheIdenticalFile) {
+  const fs::path dir = scratchDir("sweep_accelerated");
+  const fs::path cache = dir / "cache";
+  ::setenv("SUPERBLOCK_CACHE_DIR", cache.c_str(), 1);
+  const Outcome o = sweep(kGridMc, dir / "out", "--threads 2 --accelerate");
+  ::unsetenv("SUPERBLOCK_CACHE_DIR");
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  EXPECT_EQ(readText(dir / "out" / "results.csv"), reference());
+  std::size_t libraries = 0;
+  for (const auto& f : fs::directory_iterator(cache / "accelerator")) libraries += f.path().extension() == ".so";
+  EXPECT_EQ(libraries, 1u);
+}
+
 TEST(SweepCli, FailingCasesAreRecordedWithTheirErrorAndTheSweepGoesOn) {
   reference();
   const Table t = readTable(refDir() / "results.csv");

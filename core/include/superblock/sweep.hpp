@@ -62,6 +62,10 @@ struct SweepSpec {
   std::vector<std::string> metrics_ptr, final_ptr, max_abs_ptr;  // their pointers
   bool case_signals = false;         // "signals": write cases/<k>/signals.* and run.json
   std::string hash;                  // SHA-256 of the sweep document
+  // Not from the file (the command line's --accelerate): every case runs in accelerator mode,
+  // with its numbers in tables (AccelerateOptions::inline_numbers off), so that the cases of one
+  // structure share one compiled library. The results are the same, bit for bit.
+  bool accelerate = false;
 };
 
 // Reads and checks a sweep file. Every bad field is Error naming the file, the JSON pointer and
