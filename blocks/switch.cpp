@@ -5,7 +5,7 @@
 namespace superblock::stdblocks {
 namespace {
 
-class Switch final : public Block, public Memoryless {
+class Switch final : public Block, public Memoryless, public GeneratesCode {
  public:
   explicit Switch(const Params& p) : threshold_(p.scalar("threshold")), where_(p.blockLocation()) {
     addInput("u1");
@@ -29,6 +29,14 @@ class Switch final : public Block, public Memoryless {
   }
 
   void output(const StepContext&) override { out(0) = inData(1)[0] >= threshold_ ? in(0) : in(2); }
+  bool writeCode(Method m, CodeWriter& w) override {
+    if (m != Method::Output) return false;
+    const std::string on = w.local();
+    w.line("const bool " + on + " = " + w.in(1, 0) + " >= " + w.number(threshold_) + ";");
+    for (int i = 0; i < outputWidth(0); ++i)
+      w.line(w.out(0, i) + " = " + on + " ? " + w.in(0, i) + " : " + w.in(2, i) + ";");
+    return true;
+  }
 
  private:
   double threshold_;

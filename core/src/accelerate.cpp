@@ -154,11 +154,12 @@ class Accelerator {
           << m_.rates_[r].period << "L == 0;\n  hit |= r" << k << ";\n";
     }
     src << major << "  *written = " << pairwise(partials_) << ";\n  return hit;\n}\n";
-    src << "void sb_update(const sb_env* e, double* x, double t, long tick) {\n" << kLocals;
+    src << "static inline __attribute__((always_inline)) void update(const sb_env* e, double* x, double t, long tick) {\n"
+        << kLocals;
     for (std::size_t r = 0; r < m_.rates_.size(); ++r) src << "  const bool r" << r << " = R[" << r << "];\n";
     for (const Model::PassEntry& e : m_.update_list_)
       src << entry(e, GeneratesCode::Method::Update, true, "x", "", callUpdate);
-    src << "}\n";
+    src << "}\nvoid sb_update(const sb_env* e, double* x, double t, long tick) { update(e, x, t, tick); }\n";
     // The stage reads and writes odeint's vectors directly when it calls no block (a called one
     // reads X through its binding); nothing else then touches S, x or dx: restrict-qualified.
     // A direct stage also keeps the signals it computes in locals, not in S: every one of them is
@@ -290,7 +291,12 @@ class Accelerator {
     if (!plan_->direct_ || n == 0 || (solver != "rk4" && solver != "euler")) return "";
     plan_->steps_itself_ = true;
     const std::string N = std::to_string(n);
-    std::string s = "void sb_step(const sb_env* e, double* x, double t, double h, long tick) {\n";
+    // sb_step: the step; sb_advance: the update pass, then the step (one call per major step).
+    const std::string tail =
+        "void sb_step(const sb_env* e, double* x, double t, double h, long tick) { step(e, x, t, h, tick); }\n"
+        "void sb_advance(const sb_env* e, double* x, double t, double h, long tick) {\n"
+        "  update(e, x, t, tick);\n  step(e, x, t, h, tick);\n}\n";
+    std::string s = "static inline __attribute__((always_inline)) void step(const sb_env* e, double* x, double t, double h, long tick) {\n";
     // Unrolled: with constant indices the compiler keeps k1..k4 and x_tmp in registers.
     auto loop = [&](const std::string& body) {
       std::string out;
@@ -304,7 +310,7 @@ class Accelerator {
     };
     if (solver == "euler") {
       s += "  double k1[" + N + "];\n  stage(e, x, k1, t, tick);\n";
-      return s + loop("x[i] = 1.0 * x[i] + h * k1[i]") + "}\n";
+      return s + loop("x[i] = 1.0 * x[i] + h * k1[i]") + "}\n" + tail;
     }
     s += "  double k1[" + N + "], k2[" + N + "], k3[" + N + "], k4[" + N + "], xt[" + N + "];\n";
     s += "  const double a21 = 0.5 * h, a31 = 0.0 * h, a32 = 0.5 * h, a41 = 0.0 * h, a42 = 0.0 * h, a43 = 1.0 * h;\n";
@@ -317,7 +323,7 @@ class Accelerator {
     s += loop("xt[i] = 1.0 * x[i] + a41 * k1[i] + a42 * k2[i] + a43 * k3[i]");
     s += "  stage(e, xt, k4, t + 1.0 * h, tick);\n";
     s += loop("x[i] = 1.0 * x[i] + b1 * k1[i] + b2 * k2[i] + b3 * k3[i] + b4 * k4[i]");
-    return s + "}\n";
+    return s + "}\n" + tail;
   }
 
   // One entry of a pass: the block's statements, or a call, under its due condition.
@@ -422,7 +428,8 @@ class Accelerator {
     plan_->update_ = reinterpret_cast<AcceleratedPlan::MajorFn>(plan_->lib_->resolve("sb_update"));
     plan_->stage_ = reinterpret_cast<AcceleratedPlan::StageFn>(plan_->lib_->resolve("sb_stage"));
     plan_->step_ = reinterpret_cast<AcceleratedPlan::StepFn>(plan_->lib_->resolve("sb_step"));
-    if (plan_->steps_itself_ && !plan_->step_)
+    plan_->advance_ = reinterpret_cast<AcceleratedPlan::StepFn>(plan_->lib_->resolve("sb_advance"));
+    if (plan_->steps_itself_ && (!plan_->step_ || !plan_->advance_))
       throw Error(ErrorCode::Accelerator, {}, lib.string() + " has no sb_step; delete it");
     if (!abi || abi() != AcceleratedPlan::kAbi || !plan_->major_ || !plan_->update_ || !plan_->stage_)
       throw Error(ErrorCode::Accelerator, {}, lib.string() + " is not an accelerated plan of this engine (ABI " +

@@ -64,6 +64,11 @@ class AcceleratedPlan {
   // operations as odeint's stepper on the stage above.
   bool stepsItself() const { return steps_itself_; }
   void step(std::vector<double>& x, double t, double h, std::int64_t tick) const { step_(&env_, x.data(), t, h, tick); }
+  // updates() at `tick` (its rates marked by outputs() at that tick), then step(): simulate()'s
+  // end of a major step in one call.
+  void advance(std::vector<double>& x, double t, double h, std::int64_t tick) const {
+    advance_(&env_, x.data(), t, h, tick);
+  }
   // The block whose call threw, -1 if none did.
   int current() const { return current_; }
   void clearCurrent() const { current_ = -1; }
@@ -87,6 +92,7 @@ class AcceleratedPlan {
   MajorFn update_ = nullptr;
   StageFn stage_ = nullptr;
   StepFn step_ = nullptr;
+  StepFn advance_ = nullptr;
   bool direct_ = false;
   bool steps_itself_ = false;
   mutable int current_ = -1;

@@ -121,6 +121,8 @@ RunResult simulate(Model& m) {
   const std::vector<double>& sig = m.signalBuffer();
   const bool integrate = !m.continuousStates().empty();
   std::unique_ptr<Integrator> integrator = makeIntegrator(m);
+  // An accelerated plan that steps itself: its stage calls no block, only its updates can throw.
+  const AcceleratedPlan* fast = m.accelerated() && m.accelerated()->stepsItself() ? m.accelerated() : nullptr;
 
   double t_end = 0.0;
   std::int64_t n = 0;
@@ -146,6 +148,10 @@ RunResult simulate(Model& m) {
         ++logged;
       }
       if (n == N) break;
+      if (fast && fast->marked() == n) {  // the accelerated update pass and rk4 / euler step
+        fast->advance(m.continuousStates(), t, h, n);
+        continue;
+      }
       m.updates(ctx);
       if (integrate) {
         in_stage = true;
@@ -154,7 +160,9 @@ RunResult simulate(Model& m) {
     }
   } catch (const std::exception& e) {
     const double when = in_stage ? integrator->stageTime() : t;
-    const int who = in_stage && integrator->stageBlock() >= 0 ? integrator->stageBlock() : m.currentBlock();
+    const int who = in_stage && integrator->stageBlock() >= 0 ? integrator->stageBlock()
+                    : fast && fast->current() >= 0          ? fast->current()
+                                                            : m.currentBlock();
     r.error = blockFailure(m, integrator->failed() ? -1 : who, when, e);
   } catch (...) {
     r.error = Error(ErrorCode::BlockFailure, blockAt(m, m.currentBlock(), t),

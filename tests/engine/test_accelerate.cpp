@@ -17,6 +17,8 @@
 #include "superblock/diagram.hpp"
 #include "superblock/engine.hpp"
 #include "superblock/model.hpp"
+#include "superblock/plugin_loader.hpp"
+#include "accelerate.hpp"  // core/src: stepsItself()
 
 namespace {
 
@@ -68,7 +70,7 @@ void expectSameRun(const RunResult& fast, const RunResult& ref) {
 }
 
 // Interpreted, then accelerated, the same compiled diagram twice.
-void expectSameAccelerated(const json& doc, const fs::path& as_file, int* steps_itself = nullptr) {
+void expectSameAccelerated(const json& doc, const fs::path& as_file, int* called = nullptr) {
   auto ref = load(doc, as_file);
   auto fast = load(doc, as_file);
   const AccelerateReport rep = accelerate(*fast);
@@ -79,7 +81,7 @@ void expectSameAccelerated(const json& doc, const fs::path& as_file, int* steps_
   expectSameRun(b, a);
   // A second run of the same accelerated model (initialize() again, the plan's tables kept).
   expectSameRun(simulate(*fast), a);
-  if (steps_itself) *steps_itself = rep.called;
+  if (called) *called = rep.called;
 }
 
 class AccelerateSolvers : public Accelerate, public ::testing::WithParamInterface<std::string> {};
@@ -197,6 +199,59 @@ TEST_F(Accelerate, ThrowingCalledBlockNamedAsInterpreted) {
     EXPECT_EQ(std::string(r.error->what()), std::string(a.error->what()));
     EXPECT_EQ(r.samples, a.samples);
   }
+}
+
+// A block without states that throws in update() at t >= 0.3 (a Continuous one: every step).
+class UpdateThrower final : public Block {
+ public:
+  explicit UpdateThrower(const Params&) { addOutput("y", 1); }
+  void output(const StepContext&) override { out(0)(0) = 1.0; }
+  void update(const StepContext& c) override {
+    if (c.t >= 0.3 - 1e-12) throw Error(ErrorCode::BlockFailure, {}, "overheated in update");
+  }
+};
+
+// The std plugin's blocks and UpdateThrower.
+const Registry& stdAndThrower() {
+  static Registry* r = [] {
+    auto* reg = new Registry();
+    loadPlugin(*reg, fs::path(SUPERBLOCK_PLUGIN_DIR) / "libsuperblock_std.so");
+    BlockTypeInfo info;
+    info.type = "UpdateThrower";
+    info.category = "test";
+    info.doc = "throws in update() from t = 0.3";
+    info.sample_time = SampleTimeRule::Continuous;
+    info.create = [](const Params& p) { return std::make_unique<UpdateThrower>(p); };
+    reg->add(std::move(info));
+    return reg;
+  }();
+  return *r;
+}
+
+// With a stage of inlined blocks the plan runs the update pass and the rk4 step in one call
+// (sb_advance): a called block throwing in update() is still named, at the time of the step.
+TEST_F(Accelerate, ThrowingUpdateInTheFusedAdvanceNamed) {
+  const json doc = {
+      {"format", "superblock/1"}, {"name", "update_throw"},
+      {"simulation", {{"t_final", 1.0}, {"step", 0.01}}},
+      {"blocks", {{{"id", "src"}, {"type", "Constant"}, {"params", {{"value", 0.5}}}},
+                  {{"id", "k"}, {"type", "Gain"}, {"params", {{"K", 2.0}}}},
+                  {{"id", "i"}, {"type", "Integrator"}},
+                  {{"id", "hot"}, {"type", "UpdateThrower"}}}},
+      {"connections", json::array({json::array({"src.y", "k.u"}), json::array({"k.y", "i.u"})})},
+      {"log", json::array({{{"signal", "i.y"}}, {{"signal", "hot.y"}}})}};
+  const DiagramNode d = loadDiagram(doc, thesis() / "update_throw.json", stdAndThrower(), {});
+  auto ref = compile(d, stdAndThrower()), fast = compile(d, stdAndThrower());
+  accelerate(*fast);
+  ASSERT_TRUE(fast->accelerated()->stepsItself());
+  const RunResult a = simulate(*ref), r = simulate(*fast);
+  ASSERT_TRUE(a.error && r.error);
+  EXPECT_EQ(r.error->code(), ErrorCode::BlockFailure);
+  EXPECT_EQ(r.error->where().block_path, "hot");
+  EXPECT_NEAR(r.error->where().time, 0.3, 1e-12);
+  EXPECT_EQ(std::string(r.error->what()), std::string(a.error->what()));
+  EXPECT_EQ(r.samples, a.samples);
+  EXPECT_EQ(r.rows(), 31u);  // t = 0 .. 0.3: the row of the failing step is logged before update()
 }
 
 TEST_F(Accelerate, MissingCompilerIsAClearError) {
