@@ -9,14 +9,18 @@
 
 namespace {
 
-void BM_Flagship_Engine(benchmark::State& state) {
-  auto model = superblock_bench::loadAndCompile(superblock_bench::flagshipPath());
+// The timed loop of the engine benchmarks: simulate() of a model loaded and compiled before it.
+void simulateFlagship(benchmark::State& state, superblock::Model& model) {
   for (auto _ : state) {
-    superblock::RunResult r = superblock::simulate(*model);
+    superblock::RunResult r = superblock::simulate(model);
     if (!r.complete) state.SkipWithError("flagship run incomplete");
     benchmark::DoNotOptimize(r.samples.data());
   }
   state.counters["rtf"] = benchmark::Counter(10.0, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void BM_Flagship_Engine(benchmark::State& state) {
+  simulateFlagship(state, *superblock_bench::loadAndCompile(superblock_bench::flagshipPath()));
 }
 BENCHMARK(BM_Flagship_Engine)->Unit(benchmark::kMillisecond);
 
@@ -24,12 +28,7 @@ BENCHMARK(BM_Flagship_Engine)->Unit(benchmark::kMillisecond);
 void BM_Flagship_Engine_Accelerated(benchmark::State& state) {
   auto model = superblock_bench::loadAndCompile(superblock_bench::flagshipPath());
   superblock::accelerate(*model);
-  for (auto _ : state) {
-    superblock::RunResult r = superblock::simulate(*model);
-    if (!r.complete) state.SkipWithError("flagship run incomplete");
-    benchmark::DoNotOptimize(r.samples.data());
-  }
-  state.counters["rtf"] = benchmark::Counter(10.0, benchmark::Counter::kIsIterationInvariantRate);
+  simulateFlagship(state, *model);
 }
 BENCHMARK(BM_Flagship_Engine_Accelerated)->Unit(benchmark::kMillisecond);
 
@@ -37,13 +36,8 @@ BENCHMARK(BM_Flagship_Engine_Accelerated)->Unit(benchmark::kMillisecond);
 void BM_Flagship_Engine_FullStages(benchmark::State& state) {
   auto model = superblock_bench::loadAndCompile(superblock_bench::flagshipPath());
   superblock::setStagePruning(false);
-  for (auto _ : state) {
-    superblock::RunResult r = superblock::simulate(*model);
-    if (!r.complete) state.SkipWithError("flagship run incomplete");
-    benchmark::DoNotOptimize(r.samples.data());
-  }
+  simulateFlagship(state, *model);
   superblock::setStagePruning(true);
-  state.counters["rtf"] = benchmark::Counter(10.0, benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_Flagship_Engine_FullStages)->Unit(benchmark::kMillisecond);
 

@@ -254,36 +254,38 @@ TEST_F(Accelerate, ThrowingUpdateInTheFusedAdvanceNamed) {
   EXPECT_EQ(r.rows(), 31u);  // t = 0 .. 0.3: the row of the failing step is logged before update()
 }
 
-TEST_F(Accelerate, MissingCompilerIsAClearError) {
-  ::setenv("SUPERBLOCK_CXX", "/nonexistent/c++", 1);
+// accelerate() of the flagship with SUPERBLOCK_CXX = cxx: the Error it must throw; the model
+// must still run interpreted.
+Error acceleratorError(const char* cxx) {
+  ::setenv("SUPERBLOCK_CXX", cxx, 1);
   auto m = loadFile(thesis() / "scenarios" / "adaptive_parameter_change.json");
   try {
     accelerate(*m);
-    FAIL() << "no error";
   } catch (const Error& e) {
-    EXPECT_EQ(e.code(), ErrorCode::Accelerator);
-    EXPECT_NE(std::string(e.what()).find("cannot run the C++ compiler '/nonexistent/c++'"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("SUPERBLOCK_CXX"), std::string::npos) << e.what();
+    EXPECT_EQ(m->accelerated(), nullptr);
+    EXPECT_TRUE(simulate(*m).complete);
+    return e;
   }
-  EXPECT_EQ(m->accelerated(), nullptr);  // the model still runs interpreted
-  EXPECT_TRUE(simulate(*m).complete);
+  ADD_FAILURE() << "no error with SUPERBLOCK_CXX=" << cxx;
+  return Error(ErrorCode::Internal, {}, "no error");
+}
+
+TEST_F(Accelerate, MissingCompilerIsAClearError) {
+  const Error e = acceleratorError("/nonexistent/c++");
+  EXPECT_EQ(e.code(), ErrorCode::Accelerator);
+  EXPECT_NE(std::string(e.what()).find("cannot run the C++ compiler '/nonexistent/c++'"), std::string::npos) << e.what();
+  EXPECT_NE(std::string(e.what()).find("SUPERBLOCK_CXX"), std::string::npos) << e.what();
 }
 
 TEST_F(Accelerate, FailingCompilerNamesTheSource) {
-  ::setenv("SUPERBLOCK_CXX", "false", 1);  // runs, exits 1
-  auto m = loadFile(thesis() / "scenarios" / "adaptive_parameter_change.json");
-  try {
-    accelerate(*m);
-    FAIL() << "no error";
-  } catch (const Error& e) {
-    EXPECT_EQ(e.code(), ErrorCode::Accelerator);
-    const std::string what = e.what();
-    EXPECT_NE(what.find("the C++ compiler 'false' failed on the accelerated plan"), std::string::npos) << what;
-    const std::size_t at = what.find(cache_.string());
-    ASSERT_NE(at, std::string::npos) << what;
-    const std::string path = what.substr(at, what.find(".cpp", at) + 4 - at);
-    EXPECT_TRUE(fs::exists(path)) << path;  // the source is kept for the report
-  }
+  const Error e = acceleratorError("false");  // runs, exits 1
+  EXPECT_EQ(e.code(), ErrorCode::Accelerator);
+  const std::string what = e.what();
+  EXPECT_NE(what.find("the C++ compiler 'false' failed on the accelerated plan"), std::string::npos) << what;
+  const std::size_t at = what.find(cache_.string());
+  ASSERT_NE(at, std::string::npos) << what;
+  const std::string path = what.substr(at, what.find(".cpp", at) + 4 - at);
+  EXPECT_TRUE(fs::exists(path)) << path;  // the source is kept for the report
 }
 
 }  // namespace
