@@ -1,6 +1,7 @@
 // The engine-overhead benchmark compares the engine with a hand-written loop; that is only a fair
 // comparison if both compute the same thing. Every logged column of the flagship scenario must
-// agree to 1e-12 over the whole 10 s run (adaptation, the Mach change at 6 s, INTLIM).
+// agree to 1e-12 over the whole 10 s run (adaptation, the Mach change at 6 s, INTLIM), with the
+// interpreted plan and in accelerator mode.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -18,7 +19,7 @@ namespace {
 
 std::filesystem::path thesisDir() { return std::filesystem::path(SUPERBLOCK_SOURCE_DIR) / "diagrams" / "thesis"; }
 
-superblock::RunResult engineRun() {
+superblock::RunResult engineRun(bool accelerated) {
   superblock::Registry reg;
   const std::filesystem::path dir = SUPERBLOCK_PLUGIN_DIR;
   for (const char* p : {"libsuperblock_std.so", "libsuperblock_aero.so", "libsuperblock_adaptive.so"})
@@ -26,11 +27,14 @@ superblock::RunResult engineRun() {
   const superblock::DiagramNode d =
       superblock::loadDiagram(thesisDir() / "scenarios" / "adaptive_parameter_change.json", reg, {});
   auto m = superblock::compile(d, reg);
+  if (accelerated) superblock::accelerate(*m);
   return superblock::simulate(*m);
 }
 
-TEST(FusedFlagship, SameSignalsAsTheEngine) {
-  const superblock::RunResult r = engineRun();
+class FusedFlagship : public ::testing::TestWithParam<bool> {};
+
+TEST_P(FusedFlagship, SameSignalsAsTheEngine) {
+  const superblock::RunResult r = engineRun(GetParam());
   ASSERT_TRUE(r.complete) << (r.error ? r.error->what() : "");
   superblock_bench::FlagshipFused fused(thesisDir());
   fused.run();
@@ -58,7 +62,10 @@ TEST(FusedFlagship, SameSignalsAsTheEngine) {
   EXPECT_EQ(fused.samples()[(fused.rows() - 1) * wf + cond], 1.0);
 }
 
-TEST(FusedFlagship, RepeatableRuns) {
+INSTANTIATE_TEST_SUITE_P(Engine, FusedFlagship, ::testing::Values(false, true),
+                         [](const auto& info) { return info.param ? "Accelerated" : "Interpreted"; });
+
+TEST(FusedLoop, RepeatableRuns) {
   superblock_bench::FlagshipFused fused(thesisDir());
   fused.run();
   const std::vector<double> first = fused.samples();
