@@ -165,7 +165,7 @@ RunResult simulate(Model& m) {
                                                             : m.currentBlock();
     r.error = blockFailure(m, integrator->failed() ? -1 : who, when, e);
   } catch (...) {
-    r.error = Error(ErrorCode::BlockFailure, blockAt(m, m.currentBlock(), t),
+    r.error = Error(ErrorCode::BlockFailure, blockAt(m, fast && fast->current() >= 0 ? fast->current() : m.currentBlock(), t),
                     "threw an exception that is not a std::exception");
   }
   r.samples.resize(logged * ncol);

@@ -48,10 +48,11 @@ RunResult simulate(Model& model);
 // compiles it with the C++ compiler ($SUPERBLOCK_CXX, else the one the engine was built with) into
 // a shared library cached under $SUPERBLOCK_CACHE_DIR/accelerator (else
 // $XDG_CACHE_HOME/superblock/accelerator, ~/.cache/superblock/accelerator), loads it, and from
-// then on simulate() runs it. The signals are the same, bit for bit, as without it. One library
-// per diagram structure: numbers are read from tables, so sweep cases share it. Calls
+// then on simulate() runs it. The signals are the same, bit for bit, as without it. The numbers
+// of the blocks are literals in the code (one library per diagram) or, with inline_numbers off,
+// read from a table (one library per diagram structure, shared by sweep cases). Calls
 // Model::initialize(). Throws Error(Accelerator) when the compiler is missing or fails (naming it
-// and the generated source) or the library cannot be loaded.
+// and the generated source) or the library cannot be loaded; the model then stays interpreted.
 struct AccelerateReport {
   int inlined = 0;      // block methods whose statements were inlined
   int called = 0;       // block methods called through their virtual method
