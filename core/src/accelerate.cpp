@@ -91,10 +91,18 @@ std::string literal(double v) {
   return v < 0 || std::signbit(v) ? "(" + std::string(buf) + ")" : std::string(buf);
 }
 
+// $SUPERBLOCK_CACHE_DIR/accelerator as given; else the user's cache folder, or the temporary
+// folder when that cannot be written (a read-only home): the cache only saves compiler runs.
 fs::path cacheDir() {
   if (const char* d = std::getenv("SUPERBLOCK_CACHE_DIR"); d && *d) return fs::path(d) / "accelerator";
-  if (const char* d = std::getenv("XDG_CACHE_HOME"); d && *d) return fs::path(d) / "superblock" / "accelerator";
-  if (const char* d = std::getenv("HOME"); d && *d) return fs::path(d) / ".cache" / "superblock" / "accelerator";
+  fs::path user;
+  if (const char* d = std::getenv("XDG_CACHE_HOME"); d && *d) user = fs::path(d) / "superblock" / "accelerator";
+  else if (const char* h = std::getenv("HOME"); h && *h) user = fs::path(h) / ".cache" / "superblock" / "accelerator";
+  if (!user.empty()) {
+    std::error_code ec;
+    fs::create_directories(user, ec);
+    if (fs::is_directory(user, ec) && ::access(user.c_str(), W_OK) == 0) return user;
+  }
   return fs::temp_directory_path() / "superblock-accelerator";
 }
 

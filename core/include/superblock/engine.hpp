@@ -47,7 +47,8 @@ RunResult simulate(Model& model);
 // block that implements GeneratesCode (codegen.hpp) inlined in plan order and calls for the others,
 // compiles it with the C++ compiler ($SUPERBLOCK_CXX, else the one the engine was built with) into
 // a shared library cached under $SUPERBLOCK_CACHE_DIR/accelerator (else
-// $XDG_CACHE_HOME/superblock/accelerator, ~/.cache/superblock/accelerator), loads it, and from
+// $XDG_CACHE_HOME/superblock/accelerator or ~/.cache/superblock/accelerator, or the temporary
+// folder when that cannot be written), loads it, and from
 // then on simulate() runs it. The signals are the same, bit for bit, as without it. The numbers
 // of the blocks are literals in the code (one library per diagram) or, with inline_numbers off,
 // read from a table (one library per diagram structure, shared by sweep cases). Calls
