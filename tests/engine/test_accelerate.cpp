@@ -123,6 +123,31 @@ TEST_F(Accelerate, CalledStageBlockBitForBit) {
   EXPECT_GT(called, 0);  // the matrix Gain and the two-state Integrator are called
 }
 
+// Scalar blocks with limits, inlined: a limited Integrator (clamped in update(), stopped in
+// derivatives()), a Saturation, a Switch and a Table, with euler and rk4; the metrics (limited and
+// saturated steps) count the same.
+TEST_F(Accelerate, LimitedScalarBlocksBitForBit) {
+  for (const char* solver : {"rk4", "euler"}) {
+    const json doc = {
+        {"format", "superblock/1"}, {"name", "limited"},
+        {"simulation", {{"t_final", 3.0}, {"step", 0.001}, {"solver", solver}}},
+        {"blocks", {{{"id", "cmd"}, {"type", "Table"}, {"params", {{"points", json::parse("[[0, 0], [0.5, 2], [1.5, -2], [2.5, 1]]")}}}},
+                    {{"id", "sat"}, {"type", "Saturation"}, {"params", {{"lower", -1.5}, {"upper", 1.2}}}},
+                    {{"id", "err"}, {"type", "Sum"}, {"params", {{"signs", "+-"}}}},
+                    {{"id", "k"}, {"type", "Gain"}, {"params", {{"K", 8.0}}}},
+                    {{"id", "int"}, {"type", "Integrator"}, {"params", {{"x0", 0.0}, {"lower", -0.4}, {"upper", 0.7}}}},
+                    {{"id", "sw"}, {"type", "Switch"}, {"params", {{"threshold", 0.5}}}}}},
+        {"connections", json::array({json::array({"cmd.y", "sat.u"}), json::array({"sat.y", "err.u1"}),
+                                     json::array({"int.y", "err.u2"}), json::array({"err.y", "k.u"}),
+                                     json::array({"k.y", "int.u"}), json::array({"int.y", "sw.u1"}),
+                                     json::array({"int.y", "sw.control"}), json::array({"sat.y", "sw.u2"})})},
+        {"log", json::array({{{"signal", "int.y"}}, {{"signal", "sat.y"}}, {{"signal", "sw.y"}}, {{"signal", "k.y"}}})}};
+    int called = -1;
+    expectSameAccelerated(doc, thesis() / "limited_test.json", &called);
+    EXPECT_EQ(called, 0) << solver;  // every method inlined
+  }
+}
+
 // The library is compiled once: a second model of the same diagram finds it in the cache. With
 // tunable numbers, a diagram that differs only in a gain shares the library and still computes
 // with its own gain.
