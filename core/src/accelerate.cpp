@@ -192,8 +192,7 @@ class Accelerator {
         << stage << "}\n"
         << "void sb_stage(const sb_env* e, const double* x, double* dx, double t, long tick) { stage(e, x, dx, t, tick); }\n"
         << step() << "}\n";
-    plan_->source = src.str();
-    load(plan_->source);
+    load(src.str());
 
     AcceleratedPlan& p = *plan_;
     for (SbCall& c : p.calls_) c.current = &p.current_;
@@ -281,9 +280,8 @@ class Accelerator {
     if (!plan_->direct_ || n == 0 || (solver != "rk4" && solver != "euler")) return "";
     plan_->steps_itself_ = true;
     const std::string N = std::to_string(n);
-    // sb_step: the step; sb_advance: the update pass, then the step (one call per major step).
+    // sb_advance: the update pass, then the step (one call per major step).
     const std::string tail =
-        "void sb_step(const sb_env* e, double* x, double t, double h, long tick) { step(e, x, t, h, tick); }\n"
         "void sb_advance(const sb_env* e, double* x, double t, double h, long tick) {\n"
         "  update(e, x, t, tick);\n  step(e, x, t, h, tick);\n}\n";
     std::string s = "static inline __attribute__((always_inline)) void step(const sb_env* e, double* x, double t, double h, long tick) {\n";
@@ -417,12 +415,11 @@ class Accelerator {
                                                   plan_->lib_->errorString().toStdString());
     auto abi = reinterpret_cast<int (*)()>(plan_->lib_->resolve("sb_abi"));
     plan_->major_ = reinterpret_cast<AcceleratedPlan::OutputsFn>(plan_->lib_->resolve("sb_major"));
-    plan_->update_ = reinterpret_cast<AcceleratedPlan::MajorFn>(plan_->lib_->resolve("sb_update"));
+    plan_->update_ = reinterpret_cast<AcceleratedPlan::UpdateFn>(plan_->lib_->resolve("sb_update"));
     plan_->stage_ = reinterpret_cast<AcceleratedPlan::StageFn>(plan_->lib_->resolve("sb_stage"));
-    plan_->step_ = reinterpret_cast<AcceleratedPlan::StepFn>(plan_->lib_->resolve("sb_step"));
     plan_->advance_ = reinterpret_cast<AcceleratedPlan::StepFn>(plan_->lib_->resolve("sb_advance"));
-    if (plan_->steps_itself_ && (!plan_->step_ || !plan_->advance_))
-      throw Error(ErrorCode::Accelerator, {}, lib.string() + " has no sb_step; delete it");
+    if (plan_->steps_itself_ && !plan_->advance_)
+      throw Error(ErrorCode::Accelerator, {}, lib.string() + " has no sb_advance; delete it");
     if (!abi || abi() != AcceleratedPlan::kAbi || !plan_->major_ || !plan_->update_ || !plan_->stage_)
       throw Error(ErrorCode::Accelerator, {}, lib.string() + " is not an accelerated plan of this engine (ABI " +
                                                   std::to_string(AcceleratedPlan::kAbi) + "); delete it");

@@ -36,7 +36,7 @@ class AcceleratedPlan {
  public:
   static constexpr int kAbi = 1;
   using OutputsFn = int (*)(const SbEnv*, double* x, double t, long tick, double* written);
-  using MajorFn = void (*)(const SbEnv*, double* x, double t, long tick);
+  using UpdateFn = void (*)(const SbEnv*, double* x, double t, long tick);
   using StageFn = void (*)(const SbEnv*, const double* x, double* dx, double t, long tick);
   using StepFn = void (*)(const SbEnv*, double* x, double t, double h, long tick);
 
@@ -60,12 +60,11 @@ class AcceleratedPlan {
   // and dX (some called block reads them through its binding).
   void stage(const double* x, double* dx, double t, std::int64_t tick) const { stage_(&env_, x, dx, t, tick); }
   bool direct() const { return direct_; }
-  // A whole rk4 or euler step of X over [t, t + h] (direct plans of those solvers), the same
-  // operations as odeint's stepper on the stage above.
+  // Whether advance() exists: direct plans of rk4 and euler.
   bool stepsItself() const { return steps_itself_; }
-  void step(std::vector<double>& x, double t, double h, std::int64_t tick) const { step_(&env_, x.data(), t, h, tick); }
-  // updates() at `tick` (its rates marked by outputs() at that tick), then step(): simulate()'s
-  // end of a major step in one call.
+  // updates() at `tick` (its rates marked by outputs() at that tick), then a whole rk4 or euler
+  // step of X over [t, t + h], the same operations as odeint's stepper on the stage above:
+  // simulate()'s end of a major step in one call.
   void advance(std::vector<double>& x, double t, double h, std::int64_t tick) const {
     advance_(&env_, x.data(), t, h, tick);
   }
@@ -76,7 +75,6 @@ class AcceleratedPlan {
   // What was inlined and what is called, for the report and the tests.
   int inlined = 0;
   int called = 0;
-  std::string source;   // the generated C++
   std::string library;  // the compiled shared library
   bool cached = false;  // the library was already in the cache
 
@@ -89,9 +87,8 @@ class AcceleratedPlan {
   OutputsFn major_ = nullptr;
   mutable std::int64_t marked_ = -1;
   mutable double written_ = 0.0;
-  MajorFn update_ = nullptr;
+  UpdateFn update_ = nullptr;
   StageFn stage_ = nullptr;
-  StepFn step_ = nullptr;
   StepFn advance_ = nullptr;
   bool direct_ = false;
   bool steps_itself_ = false;

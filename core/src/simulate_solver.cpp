@@ -103,11 +103,6 @@ class FixedStep final : public Integrator {
   explicit FixedStep(Model& m) : m_(m), pass_(m), xs_(m.continuousStates()) { stepper_.adjust_size(xs_); }
   void advance(double t, double h, std::int64_t tick) override {
     std::vector<double>& x = m_.continuousStates();
-    if (pass_.plan && pass_.plan->stepsItself()) {  // the accelerated plan's own rk4 / euler step
-      stage_t_ = t;
-      pass_.plan->step(x, t, h, tick);
-      return;
-    }
     copyStates(x, xs_);
     stepper_.do_step(Stages{&m_, &pass_, tick, &stage_t_, &stage_block_}, xs_, t, h);
     copyStates(xs_, x);
