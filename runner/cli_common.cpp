@@ -8,6 +8,14 @@
 
 namespace superblock::cli {
 
+namespace {
+const std::chrono::steady_clock::time_point kStarted = std::chrono::steady_clock::now();
+}  // namespace
+
+double secondsSinceStart() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - kStarted).count();
+}
+
 void addPluginOptions(QCommandLineParser& parser) {
   parser.addOption({"plugin-path", "Also load the block plugins in <dir> (repeatable).", "dir"});
 }

@@ -1,6 +1,7 @@
 // Shared pieces of the superblock subcommands: common options, plugin loading, error reporting.
 #pragma once
 
+#include <chrono>
 #include <functional>
 #include <map>
 #include <string>
@@ -38,5 +39,9 @@ std::string diagramArgument(const QCommandLineParser& parser, const char* comman
 // Runs `body`, turning superblock::Error and other exceptions into a message on stderr and an exit
 // code (Error::exitCode(), or 1 for an unexpected exception).
 int guarded(const std::function<int()>& body);
+
+// Seconds since this process's static initialisation (after the dynamic loader, before main):
+// the clock a command reports its own elapsed time on.
+double secondsSinceStart();
 
 }  // namespace superblock::cli

@@ -1,8 +1,7 @@
 // superblock sweep: run every case of a sweep file on a thread pool (and, under mpirun, on every
 // rank), writing DIR/results.csv in case order, DIR/manifest.json and optional case folders.
 #include <atomic>
-#include <condition_variable>
-#include <deque>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <future>
@@ -16,6 +15,7 @@
 #include "superblock/sweep.hpp"
 #include "sweep_mpi.hpp"
 #include "sweep_progress.hpp"
+#include "sweep_queues.hpp"
 
 namespace superblock::cli {
 
@@ -23,51 +23,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Runs work(case) for every case on `threads` threads; each thread takes the next case.
-void runPool(const std::vector<std::size_t>& cases, unsigned threads,
-             const std::function<void(std::size_t)>& work) {
-  std::atomic<std::size_t> next{0};
+// Runs work(case) on `threads` threads, each taking the next case of the list until it is done.
+void runPool(Worklist& list, unsigned threads, const std::function<void(std::size_t)>& work) {
   auto loop = [&] {
-    for (std::size_t i = next++; i < cases.size(); i = next++) work(cases[i]);
+    for (std::size_t k = 0; list.next(k);) work(k);
   };
   std::vector<std::jthread> pool;
   for (unsigned t = 1; t < threads; ++t) pool.emplace_back(loop);
   loop();
 }
-
-// Outcomes of the local threads, for the main thread to send (ranks > 0).
-class Outbox {
- public:
-  void push(sweep::CaseOutcome o) {
-    {
-      std::lock_guard lock(mutex_);
-      queue_.push_back(std::move(o));
-    }
-    cv_.notify_one();
-  }
-  void close() {
-    {
-      std::lock_guard lock(mutex_);
-      closed_ = true;
-    }
-    cv_.notify_one();
-  }
-  // False once closed and drained.
-  bool pop(sweep::CaseOutcome& o) {
-    std::unique_lock lock(mutex_);
-    cv_.wait(lock, [&] { return closed_ || !queue_.empty(); });
-    if (queue_.empty()) return false;
-    o = std::move(queue_.front());
-    queue_.pop_front();
-    return true;
-  }
-
- private:
-  std::mutex mutex_;
-  std::condition_variable cv_;
-  std::deque<sweep::CaseOutcome> queue_;
-  bool closed_ = false;
-};
 
 void writeText(const fs::path& file, const std::string& text) {
   std::ofstream out(file, std::ios::binary | std::ios::trunc);
@@ -126,7 +90,8 @@ int sweepCommand(const QStringList& args) {
     sweep::Layout layout;
     std::uint64_t first = 0;
     sweep::ResumePoint resume;
-    std::vector<std::size_t> mine;
+    std::unique_ptr<sweep::CaseDealer> dealer;
+    std::unique_ptr<Worklist> list;
     std::unique_ptr<sweep::ResultsWriter> writer;
     std::unique_ptr<SweepProgress> progress;
     std::atomic<std::size_t> failures{0};
@@ -167,8 +132,10 @@ int sweepCommand(const QStringList& args) {
                   sweep::manifest(spec, layout, registry, command_line, threads, at.size).dump(2) + "\n");
       }
       if (session) session->broadcast(first);
-      for (std::size_t k = first; k < total; ++k)
-        if (static_cast<int>((k - first) % static_cast<std::size_t>(at.size)) == at.rank) mine.push_back(k);
+      dealer = std::make_unique<sweep::CaseDealer>(first, total, at.rank, at.size);
+      // A rank > 0 asks for more while it still has a case per thread to run, so the answer
+      // (rank 0 reads its messages every few ms) comes before its threads run dry.
+      list = std::make_unique<Worklist>(*dealer, at.rank == 0, threads + 1, [&box] { box.wake(); });
       if (at.rank == 0) {
         writer = std::make_unique<sweep::ResultsWriter>(results, layout.headerLine(), first, resume.header);
         progress = std::make_unique<SweepProgress>(total, first, resume.failures, parser.isSet("quiet"));
@@ -177,9 +144,9 @@ int sweepCommand(const QStringList& args) {
     };
     auto work = [&](bool root) {
       if (root) {
-        runPool(mine, threads, [&](std::size_t k) { record(run(k)); });
+        runPool(*list, threads, [&](std::size_t k) { record(run(k)); });
       } else {
-        runPool(mine, threads, [&](std::size_t k) { box.push(run(k)); });
+        runPool(*list, threads, [&](std::size_t k) { box.push(run(k)); });
         box.close();
       }
     };
@@ -217,21 +184,45 @@ int sweepCommand(const QStringList& args) {
     }
 
     if (!root) {
-      sweep::CaseOutcome o;
-      while (box.pop(o)) session->send(o);
+      // Sends what the threads finish; asks for cases when they run low, at most one question
+      // out at a time, and looks for the answer every millisecond while one is.
+      bool asked = false;
+      for (sweep::CaseOutcome o;;) {
+        if (!asked && list->low()) {
+          session->ask();
+          asked = true;
+        }
+        if (asked) {
+          if (const std::optional<sweep::CaseRange> cases = session->answer()) {
+            asked = false;
+            if (cases->empty()) list->close();
+            else list->add(*cases);
+          }
+        }
+        const Outbox::Got got = box.pop(o, std::chrono::milliseconds(asked ? 1 : 100));
+        if (got == Outbox::Got::Outcome) session->send(o);
+        if (got == Outbox::Got::Closed) break;
+      }
       session->done();
       return kExitOk;
     }
-    session->receive(record);
+    session->receive(record, [&] { return dealer->forRank(); });
     workers.join();
     writer->check();
     progress->finish();
     if (writer->written() != total)
       throw Error(ErrorCode::Internal, {results.string(), "", "", -1.0},
                   "only " + std::to_string(writer->written()) + " of " + std::to_string(total) + " cases were written");
-    if (!parser.isSet("quiet"))
+    // Every row is flushed: the sweep's own time ends here, before MPI_Finalize and mpirun's exit.
+    const double elapsed = secondsSinceStart();
+    if (!parser.isSet("quiet")) {
+      char timing[96];
+      std::snprintf(timing, sizeof timing, " in %.3f s (%.1f cases/s)", elapsed,
+                    static_cast<double>(total - first) / elapsed);
       std::cout << (spec.name.empty() ? file.stem().string() : spec.name) << ": " << total << " cases ("
-                << total - first << " run now), " << failures.load() << " failed -> " << results.string() << "\n";
+                << total - first << " run now), " << failures.load() << " failed" << timing << " -> "
+                << results.string() << "\n";
+    }
     return kExitOk;
   });
   if (session && session->active() && result != kExitOk) session->abort(result);

@@ -1,5 +1,6 @@
 // Ranks > 0 send each finished case (index, failed flag, row text) to rank 0, which writes
-// results.csv in case order; only the main thread of a rank calls MPI (MPI_THREAD_FUNNELED).
+// results.csv in case order, and ask rank 0 for cases when their share runs low (two 64-bit
+// numbers back: [begin, end)). Only the main thread of a rank calls MPI (MPI_THREAD_FUNNELED).
 #include <mpi.h>
 
 #include <chrono>
@@ -15,6 +16,8 @@ namespace superblock::cli::mpi {
 namespace {
 constexpr int kTagOutcome = 1;
 constexpr int kTagDone = 2;
+constexpr int kTagAsk = 3;
+constexpr int kTagCases = 4;
 }  // namespace
 
 std::optional<Placement> placement() {
@@ -52,7 +55,19 @@ void Session::send(const sweep::CaseOutcome& outcome) const {
 
 void Session::done() const { MPI_Send(nullptr, 0, MPI_BYTE, 0, kTagDone, MPI_COMM_WORLD); }
 
-void Session::receive(const std::function<void(sweep::CaseOutcome)>& sink) const {
+void Session::ask() const { MPI_Send(nullptr, 0, MPI_BYTE, 0, kTagAsk, MPI_COMM_WORLD); }
+
+std::optional<sweep::CaseRange> Session::answer() const {
+  int arrived = 0;
+  MPI_Iprobe(0, kTagCases, MPI_COMM_WORLD, &arrived, MPI_STATUS_IGNORE);
+  if (!arrived) return std::nullopt;
+  std::uint64_t range[2] = {0, 0};
+  MPI_Recv(range, 2, MPI_UINT64_T, 0, kTagCases, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  return sweep::CaseRange{static_cast<std::size_t>(range[0]), static_cast<std::size_t>(range[1])};
+}
+
+void Session::receive(const std::function<void(sweep::CaseOutcome)>& sink,
+                      const std::function<sweep::CaseRange()>& deal) const {
   int remaining = size_ - 1;
   std::vector<char> buf;
   while (remaining > 0) {
@@ -73,6 +88,12 @@ void Session::receive(const std::function<void(sweep::CaseOutcome)>& sink) const
              MPI_STATUS_IGNORE);
     if (status.MPI_TAG == kTagDone) {
       --remaining;
+      continue;
+    }
+    if (status.MPI_TAG == kTagAsk) {
+      const sweep::CaseRange r = deal();
+      const std::uint64_t range[2] = {r.begin, r.end};
+      MPI_Send(range, 2, MPI_UINT64_T, status.MPI_SOURCE, kTagCases, MPI_COMM_WORLD);
       continue;
     }
     sweep::CaseOutcome o;

@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "superblock/sweep.hpp"
+#include "superblock/sweep_dealer.hpp"
 
 namespace superblock::cli::mpi {
 
@@ -41,8 +42,14 @@ class Session {
   // Ranks > 0: one case outcome, then done() once, to rank 0.
   void send(const sweep::CaseOutcome& outcome) const;
   void done() const;
-  // Rank 0: every outcome of the other ranks to `sink`, until each of them said done().
-  void receive(const std::function<void(sweep::CaseOutcome)>& sink) const;
+  // Ranks > 0: asks rank 0 for more cases (sweep_dealer.hpp); at most one question at a time.
+  void ask() const;
+  // Ranks > 0: rank 0's answer to ask() once it has come (an empty range: every case is dealt).
+  std::optional<sweep::CaseRange> answer() const;
+  // Rank 0: every outcome of the other ranks to `sink`, and deal()'s cases to each rank that
+  // asks, until each of them said done().
+  void receive(const std::function<void(sweep::CaseOutcome)>& sink,
+               const std::function<sweep::CaseRange()>& deal) const;
   // Ends every rank (after a fatal error on one of them).
   [[noreturn]] void abort(int code) const;
 

@@ -29,7 +29,9 @@ Session::~Session() = default;
 void Session::broadcast(std::uint64_t&) const {}
 void Session::send(const sweep::CaseOutcome&) const {}
 void Session::done() const {}
-void Session::receive(const std::function<void(sweep::CaseOutcome)>&) const {}
+void Session::ask() const {}
+std::optional<sweep::CaseRange> Session::answer() const { return sweep::CaseRange{}; }
+void Session::receive(const std::function<void(sweep::CaseOutcome)>&, const std::function<sweep::CaseRange()>&) const {}
 void Session::abort(int code) const { std::exit(code); }
 
 }  // namespace superblock::cli::mpi

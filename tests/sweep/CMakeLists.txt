@@ -11,6 +11,7 @@ set(_defs
   SWEEP_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 superblock_add_test(test_sweep_cases SOURCES test_sweep_cases.cpp PLUGINS superblock_std)
+superblock_add_test(test_sweep_dealer SOURCES test_sweep_dealer.cpp)
 
 superblock_add_test(test_sweep_cli
   SOURCES test_sweep_cli.cpp sweep_helpers.cpp ${_cli_helpers}

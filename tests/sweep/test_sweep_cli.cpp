@@ -2,7 +2,9 @@
 // the threads, ranks or interruptions; failing cases are recorded; seeds are as documented.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <csignal>
+#include <regex>
 #include <iostream>
 #include <cstdlib>
 #include <thread>
@@ -225,6 +227,21 @@ TEST(SweepCli, ProgressIsAPlainLineWhenStderrIsNotATerminal) {
   EXPECT_EQ(o.output.find('\r'), std::string::npos) << "no bar redraws on a pipe";
 }
 
+TEST(SweepCli, TheSummaryGivesTheSweepsOwnTimeAndItsRate) {
+  const fs::path dir = scratchDir("sweep_summary");
+  const auto start = std::chrono::steady_clock::now();
+  const Outcome o = sbtest::superblock("sweep " + kGridMc + " --out " + dir.string() + " --threads 2");
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(o.output, m, std::regex(R"(: 12 cases \(12 run now\), 6 failed in ([0-9.]+) s \(([0-9.]+) cases/s\) -> )")))
+      << o.output;
+  const double seconds = std::stod(m[1]), rate = std::stod(m[2]);
+  EXPECT_GT(seconds, 0.0);
+  EXPECT_LE(seconds, wall) << "from the process's start to the last row, within the test's clock";
+  EXPECT_NEAR(rate * seconds, 12.0, 0.02 * 12.0 + 0.05 * seconds) << "cases / seconds, rounded as printed";
+}
+
 // Root in CI containers: allow it, allow more ranks than cores, no shared-memory single copy.
 const std::string kMpiEnv =
     "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 "
@@ -245,8 +262,9 @@ TEST(SweepCli, RankCountDoesNotChangeTheResults) {
   const std::string& threads = reference();
   // Without --resume each rank starts its cases while MPI_Init runs (its rank from mpirun's
   // environment); with --resume (here on an empty folder) only after rank 0 broadcast the point.
+  // The 12 cases: 6 in the ranks' static shares, 6 dealt by rank 0 on request (2 and 3 ranks).
   for (const std::string extra : {"", " --resume"})
-    for (int ranks : {1, 2}) {
+    for (int ranks : {1, 2, 3}) {
       const fs::path dir = scratchDir("sweep_mpi_" + std::to_string(ranks) + (extra.empty() ? "" : "_resume"));
       const Outcome o = mpiSweep(ranks, kGridMc, dir, extra);
       ASSERT_EQ(o.exit_code, 0) << o.output;
