@@ -39,9 +39,19 @@ if(NOT SUPERBLOCK_BENCH_MPIRUN)
 endif()
 add_executable(bench_sweep sweep.cpp)
 target_link_libraries(bench_sweep PRIVATE benchmark::benchmark Qt6::Core)
+add_dependencies(bench_sweep superblock superblock_std superblock_aero superblock_adaptive)
+# MPI's own launch cost, measured beside the sweep (MPI_Init and MPI_Finalize, nothing else).
+find_package(MPI COMPONENTS CXX QUIET)
+set(SUPERBLOCK_BENCH_MPI_BARE "")
+if(MPI_CXX_FOUND AND SUPERBLOCK_BENCH_MPIRUN)
+  add_executable(bench_mpi_bare sweep/mpi_bare.cpp)
+  target_link_libraries(bench_mpi_bare PRIVATE MPI::MPI_CXX)
+  add_dependencies(bench_sweep bench_mpi_bare)
+  set(SUPERBLOCK_BENCH_MPI_BARE "$<TARGET_FILE:bench_mpi_bare>")
+endif()
 target_compile_definitions(bench_sweep PRIVATE
   SUPERBLOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SUPERBLOCK_CLI="$<TARGET_FILE:superblock>"
   SUPERBLOCK_MPIRUN="${SUPERBLOCK_BENCH_MPIRUN}"
+  SUPERBLOCK_MPI_BARE="${SUPERBLOCK_BENCH_MPI_BARE}"
   SUPERBLOCK_BENCH_OUT="${PROJECT_BINARY_DIR}/bench-results")
-add_dependencies(bench_sweep superblock superblock_std superblock_aero superblock_adaptive)

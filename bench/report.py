@@ -109,10 +109,24 @@ for p in (4, 20, 40):
 sw = gbench("bench_sweep", wall=True)
 for kind, label in (("Threads", "threads"), ("MpiRanks", "MPI ranks")):
     one, two = sw.get(f"BM_Sweep_{kind}/1/iterations:2/real_time"), sw.get(f"BM_Sweep_{kind}/2/iterations:2/real_time")
-    if one and two:
-        r1, r2 = one[1]["cases_per_s"], two[1]["cases_per_s"]
-        row(f"sweep, 200-case Monte Carlo, 1 / 2 {label}: cases/s", f"{r1:.1f} / {r2:.1f}")
-        row(f"parallel efficiency, 2 {label}", f"{100 * r2 / (2 * r1):.0f} %", ">= 90 %", r2 / (2 * r1) >= 0.9)
+    if not (one and two):
+        continue
+    for counter, clock in (("cases_per_s", "end to end"), ("sweep_cases_per_s", "on the sweep's own clock")):
+        if counter not in one[1]:
+            continue
+        r1, r2 = one[1][counter], two[1][counter]
+        row(f"sweep, 200-case Monte Carlo, 1 / 2 {label}, {clock}: cases/s", f"{r1:.1f} / {r2:.1f}")
+        row(f"parallel efficiency, 2 {label}, {clock}", f"{100 * r2 / (2 * r1):.0f} %", ">= 90 %", r2 / (2 * r1) >= 0.9)
+# The most any program with the 1-thread sweep's work W could reach end to end on 2 ranks, when
+# its only MPI cost were the bare launch F (MPI_Init + MPI_Finalize under mpirun): W split
+# perfectly, nothing of MPI overlapped with it.
+bare = [sw.get(f"BM_MpiLaunch_Bare/{n}/iterations:5/real_time") for n in (1, 2)]
+work = sw.get("BM_Sweep_Threads/1/iterations:2/real_time")
+if all(bare) and work:
+    f1, f2, w = bare[0][0], bare[1][0], work[0]
+    row("bare MPI launch (MPI_Init + MPI_Finalize under mpirun), 1 / 2 ranks", f"{fmt(f1)} / {fmt(f2)}")
+    row("end-to-end ceiling on 2 MPI ranks with that launch: (F1 + W) / (2 F2 + W)",
+        f"{100 * (f1 + w) / (2 * f2 + w):.1f} %")
 
 peer = {n: hyper(f"peer_{n}") for n in ("superblock", "octave", "xcos")}
 if all(peer.values()):
