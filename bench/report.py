@@ -125,7 +125,7 @@ work = sw.get("BM_Sweep_Threads/1/iterations:2/real_time")
 if all(bare) and work:
     f1, f2, w = bare[0][0], bare[1][0], work[0]
     row("bare MPI launch (MPI_Init + MPI_Finalize under mpirun), 1 / 2 ranks", f"{fmt(f1)} / {fmt(f2)}")
-    row("end-to-end ceiling on 2 MPI ranks with that launch: (F1 + W) / (2 F2 + W)",
+    row("end to end on 2 MPI ranks if the bare launch were MPI's only cost, none of it overlapped: (F1 + W) / (2 F2 + W)",
         f"{100 * (f1 + w) / (2 * f2 + w):.1f} %")
 
 peer = {n: hyper(f"peer_{n}") for n in ("superblock", "octave", "xcos")}
