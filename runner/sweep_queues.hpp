@@ -2,14 +2,12 @@
 // during superblock sweep: the cases to run (Worklist) and the finished cases to send (Outbox).
 #pragma once
 
-#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <cstddef>
 #include <deque>
 #include <functional>
 #include <mutex>
-#include <vector>
 
 #include "superblock/sweep.hpp"
 #include "superblock/sweep_dealer.hpp"

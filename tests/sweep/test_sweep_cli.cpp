@@ -239,7 +239,8 @@ TEST(SweepCli, TheSummaryGivesTheSweepsOwnTimeAndItsRate) {
   const double seconds = std::stod(m[1]), rate = std::stod(m[2]);
   EXPECT_GT(seconds, 0.0);
   EXPECT_LE(seconds, wall) << "from the process's start to the last row, within the test's clock";
-  EXPECT_NEAR(rate * seconds, 12.0, 0.02 * 12.0 + 0.05 * seconds) << "cases / seconds, rounded as printed";
+  // Both printed rounded, to 0.0005 s and 0.05 cases/s: the product is 12 within what that moves.
+  EXPECT_NEAR(rate * seconds, 12.0, 0.0005 * (rate + 0.05) + 0.05 * seconds + 1e-9) << "cases / seconds";
 }
 
 // Root in CI containers: allow it, allow more ranks than cores, no shared-memory single copy.
