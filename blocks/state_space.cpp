@@ -1,4 +1,7 @@
 // StateSpace: dx/dt = A x + B u, y = C x + D u.
+#include <string>
+#include <vector>
+
 #include "state_space_model.hpp"
 #include "std_blocks.hpp"
 #include "superblock/small_product.hpp"
@@ -34,17 +37,41 @@ class StateSpace final : public Block, public NoUpdate, public GeneratesCode {
     if (feedthrough_) Dr_ = m_.D;
   }
 
-  // First-order SISO (the actuator lags, the anti-aliasing filters), as outputScalar() and
-  // derivativesScalar(); the matrix kernels are called.
+  // The scalar and fixed-size kernels as statements, with their sums in their order; the dynamic
+  // ones are called. First-order SISO: outputScalar(), derivativesScalar(). n = 2..4, m, p <= 2:
+  // each element of a fixed-size lazy product is Eigen's reduction of one row (rowDot), then
+  // dx = (A x) + (B u) and y = (C x) + (D u) element by element, as outputFixed() and
+  // derivativesFixed() assign and then add. Every term is kept, zeros too (0 * inf is NaN).
   bool writeCode(Method m, CodeWriter& w) override {
-    if (kernels_.output != &StateSpace::outputScalar) return false;
+    if (kernels_.output == &StateSpace::outputScalar) {
+      if (m == Method::Output) {
+        const std::string cx = w.number(c_) + " * " + w.x(0);
+        w.line(w.out(0, 0) + " = " + (feedthrough_ ? cx + " + " + w.number(d_) + " * " + w.in(0, 0) : cx) + ";");
+        return true;
+      }
+      if (m != Method::Derivatives) return false;
+      w.line(w.dx(0) + " = " + w.number(a_) + " * " + w.x(0) + " + " + w.number(b_) + " * " + w.in(0, 0) + ";");
+      return true;
+    }
+    if (kernels_.output == &StateSpace::outputDynamic) return false;
+    const int n = static_cast<int>(Ar_.rows()), mi = static_cast<int>(Br_.cols()), p = static_cast<int>(Cr_.rows());
+    auto row = [&](const RowMajor& M, int i, int width, auto&& operand) {
+      std::vector<std::string> terms;
+      for (int j = 0; j < width; ++j) terms.push_back("(" + w.number(M(i, j)) + " * " + operand(j) + ")");
+      return rowDot(terms);
+    };
+    auto state = [&](int j) { return w.x(j); };
+    auto input = [&](int j) { return w.in(0, j); };
     if (m == Method::Output) {
-      const std::string cx = w.number(c_) + " * " + w.x(0);
-      w.line(w.out(0, 0) + " = " + (feedthrough_ ? cx + " + " + w.number(d_) + " * " + w.in(0, 0) : cx) + ";");
+      for (int i = 0; i < p; ++i) {
+        const std::string cx = row(Cr_, i, n, state);
+        w.line(w.out(0, i) + " = " + (feedthrough_ ? "(" + cx + ") + (" + row(Dr_, i, mi, input) + ")" : cx) + ";");
+      }
       return true;
     }
     if (m != Method::Derivatives) return false;
-    w.line(w.dx(0) + " = " + w.number(a_) + " * " + w.x(0) + " + " + w.number(b_) + " * " + w.in(0, 0) + ";");
+    for (int i = 0; i < n; ++i)
+      w.line(w.dx(i) + " = (" + row(Ar_, i, n, state) + ") + (" + row(Br_, i, mi, input) + ");");
     return true;
   }
 
@@ -85,6 +112,19 @@ class StateSpace final : public Block, public NoUpdate, public GeneratesCode {
       }
     }
     return {&StateSpace::outputDynamic, &StateSpace::derivativesDynamic};
+  }
+
+  // One element of a fixed-size row-major lazy product, summed as Eigen 3.4 reduces a row of 1 to 4
+  // products with SSE2 (two lanes, no FMA): t0; t0 + t1; (t0 + t1) + t2 (a packet, then the
+  // rest); (t0 + t2) + (t1 + t3) (two packets added lane-wise, then the lanes). The bit-for-bit
+  // test of every size (tests/engine/test_accelerate.cpp) fails if Eigen sums otherwise.
+  static std::string rowDot(const std::vector<std::string>& t) {
+    switch (t.size()) {
+      case 1: return t[0];
+      case 2: return t[0] + " + " + t[1];
+      case 3: return "(" + t[0] + " + " + t[1] + ") + " + t[2];
+      default: return "(" + t[0] + " + " + t[2] + ") + (" + t[1] + " + " + t[3] + ")";
+    }
   }
 
   void outputScalar() { *outData(0) = feedthrough_ ? c_ * *xs_ + d_ * *inData(0) : c_ * *xs_; }

@@ -4,6 +4,7 @@
 // blocks that write no code; a failing block and a non-finite signal are reported as without it;
 // the library is cached and shared by diagrams that differ only in numbers; a missing or failing
 // compiler is a clear Error(Accelerator).
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -145,6 +146,56 @@ TEST_F(Accelerate, LimitedScalarBlocksBitForBit) {
     int called = -1;
     expectSameAccelerated(doc, thesis() / "limited_test.json", &called);
     EXPECT_EQ(called, 0) << solver;  // every method inlined
+  }
+}
+
+// StateSpace of every fixed-size kernel (n = 2..4 states, m, p = 1..2, with and without D) and a
+// first-order one, inlined: the generated sums are Eigen's, bit for bit, with rk4 and euler.
+TEST_F(Accelerate, StateSpaceOfEveryFixedSizeBitForBit) {
+  json blocks = json::array(), connections = json::array(), log = json::array();
+  blocks.push_back({{"id", "src"}, {"type", "Sine"}, {"params", {{"amplitude", {1.0, -0.7}}, {"frequency", 1.3}}}});
+  blocks.push_back({{"id", "split"}, {"type", "Demux"}, {"params", {{"widths", {1, 1}}}}});
+  connections.push_back({"src.y", "split.u"});
+  // Coefficients with no pattern a wrong summation order could hide behind; A stable.
+  double c = 0.377;
+  auto next = [&] { c = std::fmod(c * 7.31 + 0.619, 2.0) - 1.0; return c; };
+  int count = 0;
+  for (int n : {1, 2, 3, 4})
+    for (int m : {1, 2})
+      for (int p : {1, 2})
+        for (bool d : {false, true}) {
+          if (n == 1 && (m > 1 || p > 1)) continue;  // first order: the scalar kernel only
+          json A = json::array(), B = json::array(), C = json::array(), D = json::array();
+          for (int i = 0; i < n; ++i) {
+            json r = json::array();
+            for (int j = 0; j < n; ++j) r.push_back(i == j ? -2.0 - std::abs(next()) : 0.4 * next());
+            A.push_back(r);
+            json b = json::array();
+            for (int j = 0; j < m; ++j) b.push_back(next());
+            B.push_back(b);
+          }
+          for (int i = 0; i < p; ++i) {
+            json r = json::array(), dr = json::array();
+            for (int j = 0; j < n; ++j) r.push_back(next());
+            for (int j = 0; j < m; ++j) dr.push_back(d ? next() : 0.0);
+            C.push_back(r);
+            D.push_back(dr);
+          }
+          const std::string id = "ss" + std::to_string(n) + std::to_string(m) + std::to_string(p) + (d ? "d" : "");
+          blocks.push_back({{"id", id}, {"type", "StateSpace"}, {"params", {{"A", A}, {"B", B}, {"C", C}, {"D", D}}}});
+          connections.push_back({m == 1 ? "split.y1" : "src.y", id + ".u"});
+          log.push_back({{"signal", id + ".y"}});
+          ++count;
+        }
+  for (const char* solver : {"rk4", "euler"}) {
+    const json doc = {{"format", "superblock/1"}, {"name", "state_spaces"},
+                      {"simulation", {{"t_final", 2.0}, {"step", 0.001}, {"solver", solver}}},
+                      {"blocks", blocks}, {"connections", connections}, {"log", log}};
+    auto ref = load(doc, thesis() / "state_space_test.json");
+    auto fast = load(doc, thesis() / "state_space_test.json");
+    const AccelerateReport rep = accelerate(*fast);
+    EXPECT_GE(rep.inlined, 2 * count) << "every StateSpace's output and derivatives";
+    expectSameRun(simulate(*fast), simulate(*ref));
   }
 }
 
