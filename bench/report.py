@@ -137,6 +137,12 @@ if all(peer.values()):
         r = peer[n][0] / peer["superblock"][0]
         rc = peer[n][1] / peer["superblock"][1]
         row(f"{n} / superblock (wall / CPU)", f"{r:.1f}x / {rc:.1f}x", ">= 10x", min(r, rc) >= 10)
+    acc = hyper("peer_superblock_accelerated")  # the same signals.csv, byte for byte (bench.sh)
+    if acc:
+        row(f"peer PI loop {peer_tf:.0f} s, superblock --accelerate end to end: per simulated s, wall / CPU",
+            f"{fmt(acc[0] / peer_tf)} / {fmt(acc[1] / peer_tf)}")
+        for n in ("octave", "xcos"):
+            row(f"{n} / superblock --accelerate (wall / CPU)", f"{peer[n][0] / acc[0]:.1f}x / {peer[n][1] / acc[1]:.1f}x")
 chk = out / "peer_check.txt"
 if chk.exists():
     for line in chk.read_text().splitlines()[1:]:

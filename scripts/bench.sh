@@ -55,6 +55,10 @@ afti=$root/diagrams/thesis/data/afti_f16.json
 peers=$root/bench/peers
 hyperfine -N --runs $peer_runs --export-json "$out/peer_superblock.json" \
   "taskset -c 0 $bin/superblock run $peers/pi_loop.json --set t_final=$peer_tf --out $out/peer_superblock"
+# In accelerator mode too; the warm-up run compiles the plan into the cache.
+hyperfine -N --warmup 1 --runs $peer_runs --export-json "$out/peer_superblock_accelerated.json" \
+  "taskset -c 0 $bin/superblock run $peers/pi_loop.json --set t_final=$peer_tf --accelerate --out $out/peer_superblock_accelerated"
+cmp "$out/peer_superblock/signals.csv" "$out/peer_superblock_accelerated/signals.csv"
 hyperfine -N --runs $peer_runs --export-json "$out/peer_octave.json" \
   "taskset -c 0 octave-cli --no-gui $peers/pi_loop_octave.m $afti $peer_tf $out/peer_octave.csv"
 hyperfine -N --runs $peer_runs --export-json "$out/peer_xcos.json" \
