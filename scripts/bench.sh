@@ -40,7 +40,10 @@ done
 
 # ---- sweeps: 200-case Monte Carlo on 1 and 2 threads, 1 and 2 MPI ranks (every core, wall time) ----
 echo "== bench_sweep"
-"$bin/bench_sweep" --benchmark_repetitions=$reps --benchmark_out="$out/bench_sweep.json" \
+# Repetitions interleaved in random order: a slow minute of the shared VM then hits a few runs of
+# each benchmark, not every run of one of them (the table takes the minimum).
+"$bin/bench_sweep" --benchmark_repetitions=$reps --benchmark_enable_random_interleaving=true \
+  --benchmark_out="$out/bench_sweep.json" \
   --benchmark_out_format=json --benchmark_format=console | grep -v '_mean\|_median\|_stddev\|_cv' || true
 
 # ---- the CLI end to end: load, compile, simulate, write signals.csv and run.json ----
