@@ -38,21 +38,10 @@ class StateSpace final : public Block, public NoUpdate, public GeneratesCode {
   }
 
   // The scalar and fixed-size kernels as statements, with their sums in their order; the dynamic
-  // ones are called. First-order SISO: outputScalar(), derivativesScalar(). n = 2..4, m, p <= 2:
-  // each element of a fixed-size lazy product is Eigen's reduction of one row (rowDot), then
-  // dx = (A x) + (B u) and y = (C x) + (D u) element by element, as outputFixed() and
-  // derivativesFixed() assign and then add. Every term is kept, zeros too (0 * inf is NaN).
+  // ones are called. Each element of a product is one row's sum (rowDot), then dx = (A x) + (B u)
+  // and y = (C x) + (D u) element by element, as the kernels assign and then add (first-order
+  // SISO: a x + b u and c x + d u). Every term is kept, zeros too (0 * inf is NaN).
   bool writeCode(Method m, CodeWriter& w) override {
-    if (kernels_.output == &StateSpace::outputScalar) {
-      if (m == Method::Output) {
-        const std::string cx = w.number(c_) + " * " + w.x(0);
-        w.line(w.out(0, 0) + " = " + (feedthrough_ ? cx + " + " + w.number(d_) + " * " + w.in(0, 0) : cx) + ";");
-        return true;
-      }
-      if (m != Method::Derivatives) return false;
-      w.line(w.dx(0) + " = " + w.number(a_) + " * " + w.x(0) + " + " + w.number(b_) + " * " + w.in(0, 0) + ";");
-      return true;
-    }
     if (kernels_.output == &StateSpace::outputDynamic) return false;
     const int n = static_cast<int>(Ar_.rows()), mi = static_cast<int>(Br_.cols()), p = static_cast<int>(Cr_.rows());
     auto row = [&](const RowMajor& M, int i, int width, auto&& operand) {
