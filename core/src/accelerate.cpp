@@ -5,6 +5,7 @@
 #include "accelerate.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -104,6 +105,27 @@ fs::path cacheDir() {
     if (fs::is_directory(user, ec) && ::access(user.c_str(), W_OK) == 0) return user;
   }
   return fs::temp_directory_path() / "superblock-accelerator";
+}
+
+// Plans not used for this long are deleted when a new one is compiled; loading a cached plan
+// renews its time, so what runs and sweeps keep using stays.
+constexpr std::chrono::hours kUnusedFor{24 * 30};
+
+// Deletes plan-KEY.* (library, source, the temporary files of a build that died) whose library,
+// or the file itself when there is none, was last used more than kUnusedFor ago. Best effort:
+// another process may delete the same files, and what cannot be deleted is left.
+void forgetUnused(const fs::path& dir) {
+  const auto now = fs::file_time_type::clock::now();
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.rfind("plan-", 0) != 0) continue;
+    const fs::path lib = dir / (name.substr(0, name.find('.')) + ".so");
+    std::error_code age_ec;
+    fs::file_time_type used = fs::last_write_time(lib, age_ec);
+    if (age_ec) used = fs::last_write_time(it->path(), age_ec);
+    if (!age_ec && now - used > kUnusedFor) fs::remove(it->path(), age_ec);
+  }
 }
 
 std::string compiler() {
@@ -376,6 +398,7 @@ class Accelerator {
     static std::mutex compiling;
     const std::lock_guard<std::mutex> lock(compiling);
     plan_->cached = fs::exists(lib, ec);
+    if (plan_->cached) fs::last_write_time(lib, fs::file_time_type::clock::now(), ec);  // in use (forgetUnused)
     if (!plan_->cached) {
       fs::create_directories(dir, ec);
       if (ec) throw Error(ErrorCode::Accelerator, {}, "cannot create the accelerator cache " + dir.string() + ": " + ec.message() + " (set SUPERBLOCK_CACHE_DIR)");
@@ -407,6 +430,7 @@ class Accelerator {
       fs::rename(tmp_cpp, cpp, ec);
       fs::rename(tmp, lib, ec);
       if (ec) throw Error(ErrorCode::Accelerator, {}, "cannot place " + lib.string() + ": " + ec.message());
+      forgetUnused(dir);
     }
     plan_->library = lib.string();
     plan_->lib_ = std::make_unique<QLibrary>(QString::fromStdString(lib.string()));

@@ -4,10 +4,12 @@
 // blocks that write no code; a failing block and a non-finite signal are reported as without it;
 // the library is cached and shared by diagrams that differ only in numbers; a missing or failing
 // compiler is a clear Error(Accelerator).
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -147,6 +149,36 @@ TEST_F(Accelerate, LimitedScalarBlocksBitForBit) {
     expectSameAccelerated(doc, thesis() / "limited_test.json", &called);
     EXPECT_EQ(called, 0) << solver;  // every method inlined
   }
+}
+
+// A compile deletes the plans (library, source, a dead build's temporary files) unused for over
+// 30 days; one used within them stays, and loading a cached plan renews its time.
+TEST_F(Accelerate, PlansUnusedFor30DaysAreForgotten) {
+  const fs::path dir = cache_ / "accelerator";
+  fs::create_directories(dir);
+  const auto now = fs::file_time_type::clock::now();
+  const auto days = [](int n) { return std::chrono::hours(24 * n); };
+  for (const char* name : {"plan-old.so", "plan-old.cpp", "plan-dead.1-2.tmp.cpp", "plan-recent.so", "notes.txt"}) {
+    std::ofstream(dir / name) << "x";
+    fs::last_write_time(dir / name, now - days(std::string(name).find("recent") != std::string::npos ? 29 : 31));
+  }
+  const fs::path file = thesis() / "scenarios" / "accelerated_cache_test.json";
+  const json doc = scenario("adaptive_parameter_change.json", "rk4", 0.5);
+  auto first = load(doc, file);
+  const AccelerateReport compiled = accelerate(*first);
+  ASSERT_FALSE(compiled.cached);
+  EXPECT_FALSE(fs::exists(dir / "plan-old.so"));
+  EXPECT_FALSE(fs::exists(dir / "plan-old.cpp"));
+  EXPECT_FALSE(fs::exists(dir / "plan-dead.1-2.tmp.cpp"));
+  EXPECT_TRUE(fs::exists(dir / "plan-recent.so"));
+  EXPECT_TRUE(fs::exists(dir / "notes.txt")) << "only plan files are the cache's";
+  // Made to look 40 days unused, the plan is renewed by its next use, and kept.
+  fs::last_write_time(compiled.library, now - days(40));
+  auto second = load(doc, file);
+  const AccelerateReport hit = accelerate(*second);
+  ASSERT_TRUE(hit.cached);
+  EXPECT_EQ(hit.library, compiled.library);
+  EXPECT_GT(fs::last_write_time(hit.library), now - std::chrono::minutes(10));
 }
 
 // StateSpace of every fixed-size kernel (n = 2..4 states, m, p = 1..2, with and without D) and a
