@@ -135,7 +135,7 @@ int sweepCommand(const QStringList& args) {
       dealer = std::make_unique<sweep::CaseDealer>(first, total, at.rank, at.size);
       // A rank > 0 asks for more while it still has a case per thread to run, so the answer
       // (rank 0 reads its messages every few ms) comes before its threads run dry.
-      list = std::make_unique<Worklist>(*dealer, at.rank == 0, threads + 1, [&box] { box.wake(); });
+      list = std::make_unique<Worklist>(*dealer, threads + 1, [&box] { box.wake(); });
       if (at.rank == 0) {
         writer = std::make_unique<sweep::ResultsWriter>(results, layout.headerLine(), first, resume.header);
         progress = std::make_unique<SweepProgress>(total, first, resume.failures, parser.isSet("quiet"));

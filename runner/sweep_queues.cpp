@@ -4,8 +4,8 @@
 
 namespace superblock::cli {
 
-Worklist::Worklist(sweep::CaseDealer& dealer, bool root, std::size_t low_water, std::function<void()> on_low)
-    : dealer_(dealer), root_(root), low_water_(low_water), on_low_(std::move(on_low)) {}
+Worklist::Worklist(sweep::CaseDealer& dealer, std::size_t low_water, std::function<void()> on_low)
+    : dealer_(dealer), low_water_(low_water), on_low_(std::move(on_low)) {}
 
 std::size_t Worklist::leftLocked() const {
   std::size_t left = dealer_.share().size() - shared_next_;
@@ -26,7 +26,7 @@ bool Worklist::takeLocked(std::size_t& k) {
 
 bool Worklist::next(std::size_t& k) {
   std::unique_lock lock(mutex_);
-  if (root_) {
+  if (dealer_.holdsPool()) {  // rank 0: its share, then the pool; it never waits for chunks
     if (takeLocked(k)) return true;
     lock.unlock();
     const sweep::CaseRange r = dealer_.next();
@@ -67,7 +67,7 @@ void Worklist::close() {
 
 bool Worklist::low() const {
   std::lock_guard lock(mutex_);
-  return !root_ && !closed_ && leftLocked() < low_water_;
+  return !dealer_.holdsPool() && !closed_ && leftLocked() < low_water_;
 }
 
 void Outbox::push(sweep::CaseOutcome o) {

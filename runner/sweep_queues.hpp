@@ -20,7 +20,7 @@ class Worklist {
  public:
   // low_water: low() once fewer cases than this are left to take; on_low is called (by the worker
   // that took one) when that happens, so the main thread can ask for more in time.
-  Worklist(sweep::CaseDealer& dealer, bool root, std::size_t low_water, std::function<void()> on_low);
+  Worklist(sweep::CaseDealer& dealer, std::size_t low_water, std::function<void()> on_low);
 
   // Workers: the next case to run; waits for the main thread's next chunk when none is left.
   // False once closed and every case taken.
@@ -34,7 +34,6 @@ class Worklist {
   bool takeLocked(std::size_t& k);
 
   sweep::CaseDealer& dealer_;
-  const bool root_;
   const std::size_t low_water_;
   const std::function<void()> on_low_;
   mutable std::mutex mutex_;

@@ -4,7 +4,7 @@
 
 namespace superblock::sweep {
 
-CaseDealer::CaseDealer(std::size_t first, std::size_t total, int rank, int ranks) : ranks_(std::max(ranks, 1)) {
+CaseDealer::CaseDealer(std::size_t first, std::size_t total, int rank, int ranks) : rank_(rank), ranks_(std::max(ranks, 1)) {
   const std::size_t count = total > first ? total - first : 0;
   const std::size_t ranks_n = static_cast<std::size_t>(ranks_);
   // One rank keeps everything: a threads-only sweep runs as before, with no pool.

@@ -30,6 +30,8 @@ class CaseDealer {
 
   // The cases this rank runs without asking, in increasing order.
   const std::vector<std::size_t>& share() const { return share_; }
+  // Rank 0 holds the pool; the other ranks ask it for their cases.
+  bool holdsPool() const { return rank_ == 0; }
 
   // Rank 0, thread-safe: the next case of the pool for one of its own threads, or the next chunk
   // for another rank (forRank). Empty once the pool is dealt.
@@ -42,7 +44,7 @@ class CaseDealer {
   std::vector<std::size_t> share_;
   std::mutex mutex_;
   std::size_t next_ = 0, end_ = 0;  // the pool, [next_, end_); empty on ranks > 0
-  int ranks_ = 1;
+  int rank_ = 0, ranks_ = 1;
 };
 
 }  // namespace superblock::sweep
