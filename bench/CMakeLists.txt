@@ -24,13 +24,13 @@ endfunction()
 
 superblock_add_bench(bench_engine_overhead engine_overhead.cpp)
 target_link_libraries(bench_engine_overhead PRIVATE superblock_bench_fused)
-target_include_directories(bench_engine_overhead PRIVATE "${PROJECT_SOURCE_DIR}/core/src")
+target_include_directories(bench_engine_overhead PRIVATE "${PROJECT_SOURCE_DIR}/core")
 superblock_add_bench(bench_realtime realtime.cpp)
 superblock_add_bench(bench_growth growth.cpp)
 superblock_add_bench(bench_estimator estimator.cpp)
 target_link_libraries(bench_estimator PRIVATE superblock_adaptive_kernels)
 add_executable(peer_check peers/peer_check.cpp)
-target_link_libraries(peer_check PRIVATE superblock_core)
+target_link_libraries(peer_check PRIVATE superblock_core superblock_lti)
 
 # The sweep benchmark runs the CLI (and mpirun, when installed) as subprocesses.
 find_program(SUPERBLOCK_BENCH_MPIRUN NAMES mpirun mpiexec)

@@ -4,7 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include "bench_support.hpp"
-#include "simulate_internal.hpp"  // core/src: the stage-pruning switch
+#include "simulate/simulate_internal.hpp"  // core/: the stage-pruning switch
 #include "flagship_fused.hpp"
 
 namespace {

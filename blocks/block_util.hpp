@@ -7,9 +7,9 @@
 
 #include <Eigen/Dense>
 
-#include "superblock/block.hpp"
-#include "superblock/block_type.hpp"
-#include "superblock/params.hpp"
+#include "superblock/sdk/block.hpp"
+#include "superblock/host/block_type.hpp"
+#include "superblock/sdk/params.hpp"
 
 namespace superblock::stdblocks {
 

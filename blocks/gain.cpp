@@ -1,7 +1,7 @@
 // Gain: y = K u, K a scalar (elementwise) or an r x c matrix.
 #include "block_util.hpp"
 #include "std_blocks.hpp"
-#include "superblock/small_product.hpp"
+#include "superblock/sdk/small_product.hpp"
 
 namespace superblock::stdblocks {
 namespace {

@@ -4,7 +4,7 @@
 
 #include "state_space_model.hpp"
 #include "std_blocks.hpp"
-#include "superblock/small_product.hpp"
+#include "superblock/sdk/small_product.hpp"
 
 namespace superblock::stdblocks {
 namespace {

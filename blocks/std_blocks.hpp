@@ -1,9 +1,9 @@
 // Registration functions of the standard block library, one per block type (one file each).
 #pragma once
 
-#include "superblock/codegen.hpp"
-#include "superblock/registry.hpp"
-#include "superblock/step_hints.hpp"
+#include "superblock/sdk/codegen.hpp"
+#include "superblock/host/registry.hpp"
+#include "superblock/sdk/step_hints.hpp"
 
 namespace superblock::stdblocks {
 

@@ -1,4 +1,12 @@
-file(GLOB SUPERBLOCK_CORE_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
+# One library, its sources in a folder per stage: the plugin SDK (sdk/), the registry and plugin
+# loader (registry/), then file -> load/ -> compile/ -> simulate/ (accelerate/) -> output/, with
+# sweep/ and authoring/ on top (docs/architecture.md).
+set(SUPERBLOCK_CORE_STAGES sdk registry load compile simulate accelerate output sweep authoring)
+set(SUPERBLOCK_CORE_SOURCES "")
+foreach(stage IN LISTS SUPERBLOCK_CORE_STAGES)
+  file(GLOB _stage_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${stage}/*.cpp")
+  list(APPEND SUPERBLOCK_CORE_SOURCES ${_stage_sources})
+endforeach()
 add_library(superblock_core SHARED ${SUPERBLOCK_CORE_SOURCES})
 add_library(Superblock::core ALIAS superblock_core)
 set_target_properties(superblock_core PROPERTIES OUTPUT_NAME superblock EXPORT_NAME core
@@ -6,6 +14,8 @@ set_target_properties(superblock_core PROPERTIES OUTPUT_NAME superblock EXPORT_N
 target_include_directories(superblock_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# The stages include each other's private headers by folder: "compile/compile_internal.hpp".
+target_include_directories(superblock_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(superblock_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Qt6::Core
   PRIVATE Boost::headers muparser::muparser)
@@ -22,10 +32,10 @@ install(TARGETS superblock_core EXPORT SuperblockTargets
 install(DIRECTORY include/superblock DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
 # MAT-file output (--format mat) through Debian's libmatio, in a module the core loads on first
-# use (src/signal_mat_module.cpp): lib/superblock/libsuperblock_mat.so, in the build and install trees.
+# use (output/signal_mat_module.cpp): lib/superblock/libsuperblock_mat.so, in the build and install trees.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(matio REQUIRED IMPORTED_TARGET matio)
-add_library(superblock_mat MODULE mat/signal_mat.cpp)
+add_library(superblock_mat MODULE output/mat/signal_mat.cpp)
 target_link_libraries(superblock_mat PRIVATE superblock_core PkgConfig::matio)
 set_target_properties(superblock_mat PROPERTIES PREFIX "lib" OUTPUT_NAME superblock_mat
   LIBRARY_OUTPUT_DIRECTORY "${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/superblock"

@@ -3,8 +3,8 @@
 #include <charconv>
 #include <iostream>
 
-#include "superblock/error.hpp"
-#include "superblock/plugin_loader.hpp"
+#include "superblock/sdk/error.hpp"
+#include "superblock/host/plugin_loader.hpp"
 
 namespace superblock::cli {
 

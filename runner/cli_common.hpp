@@ -10,8 +10,8 @@
 #include <QCommandLineParser>
 #include <QStringList>
 
-#include "superblock/diagram.hpp"
-#include "superblock/registry.hpp"
+#include "superblock/host/diagram.hpp"
+#include "superblock/host/registry.hpp"
 
 namespace superblock::cli {
 

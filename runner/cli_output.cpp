@@ -4,7 +4,7 @@
 #include <iostream>
 #include <sstream>
 
-#include "superblock/error.hpp"
+#include "superblock/sdk/error.hpp"
 
 namespace superblock::cli {
 

@@ -6,8 +6,8 @@
 #include "cli_common.hpp"
 #include "cli_output.hpp"
 #include "commands.hpp"
-#include "superblock/block_type.hpp"
-#include "superblock/diagram_format.hpp"
+#include "superblock/host/block_type.hpp"
+#include "superblock/host/diagram_format.hpp"
 
 namespace superblock::cli {
 

@@ -3,8 +3,8 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "superblock/engine.hpp"
-#include "superblock/model.hpp"
+#include "superblock/host/engine.hpp"
+#include "superblock/host/model.hpp"
 
 namespace superblock::cli {
 

@@ -3,7 +3,7 @@
 #include "cli_common.hpp"
 #include "cli_output.hpp"
 #include "commands.hpp"
-#include "superblock/drawing.hpp"
+#include "superblock/host/drawing.hpp"
 
 namespace superblock::cli {
 

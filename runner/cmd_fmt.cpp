@@ -3,7 +3,7 @@
 #include "cli_common.hpp"
 #include "cli_output.hpp"
 #include "commands.hpp"
-#include "superblock/diagram_format.hpp"
+#include "superblock/host/diagram_format.hpp"
 
 namespace superblock::cli {
 

@@ -6,10 +6,10 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "superblock/analysis/linearize.hpp"
-#include "superblock/analysis/report.hpp"
-#include "superblock/engine.hpp"
-#include "superblock/model.hpp"
+#include "superblock/host/analysis/linearize.hpp"
+#include "superblock/host/analysis/report.hpp"
+#include "superblock/host/engine.hpp"
+#include "superblock/host/model.hpp"
 
 namespace superblock::cli {
 

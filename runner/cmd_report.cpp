@@ -8,7 +8,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "superblock/error.hpp"
+#include "superblock/sdk/error.hpp"
 
 namespace superblock::cli {
 

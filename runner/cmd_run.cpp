@@ -3,9 +3,9 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "superblock/engine.hpp"
-#include "superblock/model.hpp"
-#include "superblock/signal_files.hpp"
+#include "superblock/host/engine.hpp"
+#include "superblock/host/model.hpp"
+#include "superblock/host/signal_files.hpp"
 
 namespace superblock::cli {
 

@@ -1,7 +1,7 @@
 #include "cli_common.hpp"
 #include "cli_output.hpp"
 #include "commands.hpp"
-#include "superblock/schema.hpp"
+#include "superblock/host/schema.hpp"
 
 namespace superblock::cli {
 

@@ -10,9 +10,9 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "superblock/engine.hpp"
-#include "superblock/registry.hpp"
-#include "superblock/sweep.hpp"
+#include "superblock/host/engine.hpp"
+#include "superblock/host/registry.hpp"
+#include "superblock/host/sweep.hpp"
 #include "sweep_mpi.hpp"
 #include "sweep_progress.hpp"
 #include "sweep_queues.hpp"

@@ -5,7 +5,7 @@
 #include <QCommandLineParser>
 #include <QStringList>
 
-#include "superblock/analysis/linearize.hpp"
+#include "superblock/host/analysis/linearize.hpp"
 
 namespace superblock::cli {
 

@@ -7,8 +7,8 @@
 #include <QCoreApplication>
 
 #include "commands.hpp"
-#include "superblock/engine.hpp"
-#include "superblock/error.hpp"
+#include "superblock/host/engine.hpp"
+#include "superblock/sdk/error.hpp"
 
 namespace {
 

@@ -8,8 +8,8 @@
 #include <memory>
 #include <optional>
 
-#include "superblock/sweep.hpp"
-#include "superblock/sweep_dealer.hpp"
+#include "superblock/host/sweep.hpp"
+#include "superblock/host/sweep_dealer.hpp"
 
 namespace superblock::cli::mpi {
 

@@ -9,8 +9,8 @@
 #include <functional>
 #include <mutex>
 
-#include "superblock/sweep.hpp"
-#include "superblock/sweep_dealer.hpp"
+#include "superblock/host/sweep.hpp"
+#include "superblock/host/sweep_dealer.hpp"
 
 namespace superblock::cli {
 

@@ -15,7 +15,7 @@
 #include <Eigen/Dense>
 #include <nlohmann/json.hpp>
 
-#include "superblock/lti.hpp"
+#include "superblock/host/analysis/lti.hpp"
 
 namespace {
 

@@ -3,7 +3,7 @@
 #include <fstream>
 
 #include "build_registry.hpp"
-#include "superblock/plugin_loader.hpp"
+#include "superblock/host/plugin_loader.hpp"
 
 namespace superblock_bench {
 

@@ -7,10 +7,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "superblock/diagram.hpp"
-#include "superblock/engine.hpp"
-#include "superblock/model.hpp"
-#include "superblock/registry.hpp"
+#include "superblock/host/diagram.hpp"
+#include "superblock/host/engine.hpp"
+#include "superblock/host/model.hpp"
+#include "superblock/host/registry.hpp"
 
 namespace superblock_bench {
 

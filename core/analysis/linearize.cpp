@@ -1,12 +1,12 @@
 // Finite-difference linearization of a compiled Model (see superblock/analysis/linearize.hpp).
-#include "superblock/analysis/linearize.hpp"
-#include "superblock/internal_state.hpp"
+#include "superblock/host/analysis/linearize.hpp"
+#include "superblock/sdk/internal_state.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <functional>
 
-#include "simulate_internal.hpp"  // makeIntegrator: the same integrators as simulate()
+#include "simulate/simulate_internal.hpp"  // makeIntegrator: the same integrators as simulate()
 
 namespace superblock::analysis {
 

@@ -1,11 +1,11 @@
 // Plant properties for the Porter design checks of thesis 4.3.1 and the models of Appendix A.
-#include "superblock/analysis/properties.hpp"
+#include "superblock/host/analysis/properties.hpp"
 
 #include <algorithm>
 #include <limits>
 
-#include "superblock/analysis/linearize.hpp"
-#include "superblock/error.hpp"
+#include "superblock/host/analysis/linearize.hpp"
+#include "superblock/sdk/error.hpp"
 
 namespace superblock::analysis {
 

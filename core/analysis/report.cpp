@@ -1,5 +1,5 @@
 // Renderings of LinearModel and PlantProperties (see superblock/analysis/report.hpp).
-#include "superblock/analysis/report.hpp"
+#include "superblock/host/analysis/report.hpp"
 
 #include <algorithm>
 #include <cstdio>

@@ -8,7 +8,7 @@ add_library(superblock_adaptive_kernels STATIC
   src/identifier.cpp)
 set_target_properties(superblock_adaptive_kernels PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(superblock_adaptive_kernels PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(superblock_adaptive_kernels PUBLIC superblock_core Eigen3::Eigen)
+target_link_libraries(superblock_adaptive_kernels PUBLIC superblock_core superblock_lti Eigen3::Eigen)
 
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/adaptive_plugin.cpp")
   superblock_add_plugin(superblock_adaptive METADATA adaptive_plugin.json SOURCES

@@ -1,6 +1,6 @@
 #include "adaptive_plugin.hpp"
 
-#include "superblock/error.hpp"
+#include "superblock/sdk/error.hpp"
 
 namespace adaptive_blocks {
 

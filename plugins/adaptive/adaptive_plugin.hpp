@@ -8,8 +8,8 @@
 #include <Eigen/Dense>
 #include <nlohmann/json.hpp>
 
-#include "superblock/params.hpp"
-#include "superblock/plugin.hpp"
+#include "superblock/sdk/params.hpp"
+#include "superblock/sdk/plugin.hpp"
 
 namespace adaptive_blocks {
 

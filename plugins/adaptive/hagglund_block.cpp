@@ -8,9 +8,9 @@
 
 #include "adaptive/identifier.hpp"
 #include "adaptive_plugin.hpp"
-#include "superblock/block_type.hpp"
-#include "superblock/internal_state.hpp"
-#include "superblock/registry.hpp"
+#include "superblock/host/block_type.hpp"
+#include "superblock/sdk/internal_state.hpp"
+#include "superblock/host/registry.hpp"
 
 namespace adaptive_blocks {
 namespace {

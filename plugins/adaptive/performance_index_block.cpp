@@ -4,9 +4,9 @@
 
 #include "adaptive/performance_index.hpp"
 #include "adaptive_plugin.hpp"
-#include "superblock/block_type.hpp"
-#include "superblock/internal_state.hpp"
-#include "superblock/registry.hpp"
+#include "superblock/host/block_type.hpp"
+#include "superblock/sdk/internal_state.hpp"
+#include "superblock/host/registry.hpp"
 
 namespace adaptive_blocks {
 namespace {

@@ -5,8 +5,8 @@
 
 #include "adaptive/porter_pi.hpp"
 #include "adaptive_plugin.hpp"
-#include "superblock/block_type.hpp"
-#include "superblock/registry.hpp"
+#include "superblock/host/block_type.hpp"
+#include "superblock/host/registry.hpp"
 
 namespace adaptive_blocks {
 namespace {

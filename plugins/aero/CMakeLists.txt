@@ -11,3 +11,4 @@ superblock_add_plugin(superblock_aero
     rate_canceller.cpp
     actuator_monitor.cpp)
 install(TARGETS superblock_aero LIBRARY DESTINATION ${SUPERBLOCK_PLUGIN_INSTALL_DIR})
+target_link_libraries(superblock_aero PRIVATE superblock_lti)

@@ -1,8 +1,8 @@
 // Registration functions of the aero plugin, one per block type (one file each).
 #pragma once
 
-#include "superblock/codegen.hpp"
-#include "superblock/registry.hpp"
+#include "superblock/sdk/codegen.hpp"
+#include "superblock/host/registry.hpp"
 
 namespace superblock::aero {
 

@@ -3,7 +3,7 @@
 
 #include <QObject>
 
-#include "superblock/plugin.hpp"
+#include "superblock/sdk/plugin.hpp"
 
 namespace superblock::aero {
 

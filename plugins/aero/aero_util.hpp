@@ -7,8 +7,8 @@
 #include <Eigen/Dense>
 #include <nlohmann/json.hpp>
 
-#include "superblock/block.hpp"
-#include "superblock/params.hpp"
+#include "superblock/sdk/block.hpp"
+#include "superblock/sdk/params.hpp"
 
 namespace superblock::aero {
 

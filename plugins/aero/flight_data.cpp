@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "superblock/lti.hpp"
+#include "superblock/host/analysis/lti.hpp"
 
 namespace superblock::aero {
 namespace {

@@ -9,7 +9,7 @@
 
 #include <Eigen/Dense>
 
-#include "superblock/error.hpp"
+#include "superblock/sdk/error.hpp"
 
 namespace superblock::aero {
 

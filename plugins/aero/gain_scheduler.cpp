@@ -9,7 +9,7 @@
 #include "aero_blocks.hpp"
 #include "aero_util.hpp"
 #include "flight_data.hpp"
-#include "superblock/step_hints.hpp"
+#include "superblock/sdk/step_hints.hpp"
 
 namespace superblock::aero {
 namespace {

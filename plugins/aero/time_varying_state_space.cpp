@@ -4,9 +4,9 @@
 
 #include "aero_blocks.hpp"
 #include "aero_util.hpp"
-#include "superblock/small_product.hpp"
-#include "superblock/codegen.hpp"
-#include "superblock/step_hints.hpp"
+#include "superblock/sdk/small_product.hpp"
+#include "superblock/sdk/codegen.hpp"
+#include "superblock/sdk/step_hints.hpp"
 
 namespace superblock::aero {
 namespace {

@@ -2,7 +2,7 @@
 // (name, version, api, blocks) before it instantiates this class and calls registerBlocks().
 #include <QObject>
 
-#include "superblock/plugin.hpp"
+#include "superblock/sdk/plugin.hpp"
 
 void registerFirstOrderLag(superblock::Registry& registry);
 

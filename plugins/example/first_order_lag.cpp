@@ -1,8 +1,8 @@
 // FirstOrderLag: y = K/(tau s + 1) u, one continuous state per element.
 // The whole life of a block in a few lines: declare ports in the constructor, relate widths,
 // say what feeds through, allocate in initialize(), and compute without allocating in the loop.
-#include "superblock/block_type.hpp"
-#include "superblock/registry.hpp"
+#include "superblock/host/block_type.hpp"
+#include "superblock/host/registry.hpp"
 
 namespace {
 

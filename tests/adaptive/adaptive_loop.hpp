@@ -9,7 +9,7 @@
 
 #include "adaptive/identifier.hpp"
 #include "adaptive/porter_pi.hpp"
-#include "superblock/lti.hpp"
+#include "superblock/host/analysis/lti.hpp"
 #include "thesis_tables.hpp"
 
 namespace adaptive_test {

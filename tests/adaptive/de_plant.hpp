@@ -9,7 +9,7 @@
 
 #include <Eigen/Dense>
 
-#include "superblock/lti.hpp"
+#include "superblock/host/analysis/lti.hpp"
 #include "thesis_tables.hpp"
 
 namespace adaptive_test {

@@ -8,13 +8,13 @@
 #include "adaptive/performance_index.hpp"
 #include "adaptive_loop.hpp"
 #include "alloc_counter.hpp"
-#include "superblock/diagram.hpp"
-#include "superblock/engine.hpp"
-#include "superblock/model.hpp"
-#include "superblock/error.hpp"
-#include "superblock/lti.hpp"
-#include "superblock/plugin_loader.hpp"
-#include "superblock/registry.hpp"
+#include "superblock/host/diagram.hpp"
+#include "superblock/host/engine.hpp"
+#include "superblock/host/model.hpp"
+#include "superblock/sdk/error.hpp"
+#include "superblock/host/analysis/lti.hpp"
+#include "superblock/host/plugin_loader.hpp"
+#include "superblock/host/registry.hpp"
 
 namespace {
 

@@ -8,8 +8,8 @@
 #include <cstdio>
 #include <string>
 
-#include "superblock/error.hpp"
-#include "superblock/lti.hpp"
+#include "superblock/sdk/error.hpp"
+#include "superblock/host/analysis/lti.hpp"
 #include "alloc_counter.hpp"
 #include "thesis_tables.hpp"
 

@@ -1,4 +1,5 @@
 superblock_add_test(test_aero
   SOURCES aero_fixture.cpp test_flight_data.cpp test_gain_scheduler.cpp test_actuator.cpp
           test_airframe.cpp test_sensors.cpp test_step_loop.cpp ${SUPERBLOCK_TEST_SUPPORT}/alloc_counter.cpp
+  LIBS superblock_lti
   PLUGINS superblock_std superblock_aero)

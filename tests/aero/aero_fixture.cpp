@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "superblock/model.hpp"
-#include "superblock/plugin_loader.hpp"
+#include "superblock/host/model.hpp"
+#include "superblock/host/plugin_loader.hpp"
 
 namespace aero_test {
 

@@ -11,9 +11,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "superblock/diagram.hpp"
-#include "superblock/engine.hpp"
-#include "superblock/registry.hpp"
+#include "superblock/host/diagram.hpp"
+#include "superblock/host/engine.hpp"
+#include "superblock/host/registry.hpp"
 
 namespace aero_test {
 

@@ -7,8 +7,8 @@
 #include <cmath>
 
 #include "aero_fixture.hpp"
-#include "superblock/error.hpp"
-#include "superblock/lti.hpp"
+#include "superblock/sdk/error.hpp"
+#include "superblock/host/analysis/lti.hpp"
 
 namespace {
 

@@ -10,8 +10,8 @@
 
 #include "aero_fixture.hpp"
 #include "thesis_tables.hpp"
-#include "superblock/error.hpp"
-#include "superblock/lti.hpp"
+#include "superblock/sdk/error.hpp"
+#include "superblock/host/analysis/lti.hpp"
 
 namespace {
 

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "aero_fixture.hpp"
-#include "superblock/error.hpp"
+#include "superblock/sdk/error.hpp"
 
 namespace {
 

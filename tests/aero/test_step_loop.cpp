@@ -5,7 +5,7 @@
 
 #include "aero_fixture.hpp"
 #include "alloc_counter.hpp"
-#include "superblock/model.hpp"
+#include "superblock/host/model.hpp"
 
 namespace {
 

@@ -1,6 +1,6 @@
 #include "analysis_fixture.hpp"
 
-#include "superblock/plugin_loader.hpp"
+#include "superblock/host/plugin_loader.hpp"
 
 namespace analysis_test {
 

@@ -8,11 +8,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "superblock/analysis/linearize.hpp"
-#include "superblock/analysis/properties.hpp"
-#include "superblock/engine.hpp"
-#include "superblock/model.hpp"
-#include "superblock/registry.hpp"
+#include "superblock/host/analysis/linearize.hpp"
+#include "superblock/host/analysis/properties.hpp"
+#include "superblock/host/engine.hpp"
+#include "superblock/host/model.hpp"
+#include "superblock/host/registry.hpp"
 
 namespace analysis_test {
 

@@ -6,7 +6,7 @@
 #include <algorithm>
 
 #include "analysis_fixture.hpp"
-#include "superblock/lti.hpp"
+#include "superblock/host/analysis/lti.hpp"
 
 namespace {
 

@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "superblock/plugin_loader.hpp"
+#include "superblock/host/plugin_loader.hpp"
 
 namespace authoring_test {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "superblock/registry.hpp"
+#include "superblock/host/registry.hpp"
 
 namespace authoring_test {
 

@@ -5,8 +5,8 @@
 
 #include "authoring_fixture.hpp"
 #include "cli_helpers.hpp"
-#include "superblock/diagram_format.hpp"
-#include "superblock/error.hpp"
+#include "superblock/host/diagram_format.hpp"
+#include "superblock/sdk/error.hpp"
 
 using namespace authoring_test;
 using nlohmann::json;

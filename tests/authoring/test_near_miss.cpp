@@ -4,9 +4,9 @@
 
 #include "authoring_fixture.hpp"
 #include "cli_helpers.hpp"
-#include "superblock/diagram.hpp"
-#include "superblock/engine.hpp"
-#include "superblock/model.hpp"
+#include "superblock/host/diagram.hpp"
+#include "superblock/host/engine.hpp"
+#include "superblock/host/model.hpp"
 
 using namespace authoring_test;
 

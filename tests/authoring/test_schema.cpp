@@ -6,7 +6,7 @@
 
 #include "authoring_fixture.hpp"
 #include "cli_helpers.hpp"
-#include "superblock/schema.hpp"
+#include "superblock/host/schema.hpp"
 
 using namespace authoring_test;
 using nlohmann::json;

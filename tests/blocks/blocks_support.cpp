@@ -5,8 +5,8 @@
 #include <fstream>
 #include <random>
 
-#include "superblock/model.hpp"
-#include "superblock/plugin_loader.hpp"
+#include "superblock/host/model.hpp"
+#include "superblock/host/plugin_loader.hpp"
 
 namespace blocks_test {
 

@@ -10,10 +10,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "superblock/diagram.hpp"
-#include "superblock/engine.hpp"
-#include "superblock/error.hpp"
-#include "superblock/registry.hpp"
+#include "superblock/host/diagram.hpp"
+#include "superblock/host/engine.hpp"
+#include "superblock/sdk/error.hpp"
+#include "superblock/host/registry.hpp"
 
 namespace blocks_test {
 

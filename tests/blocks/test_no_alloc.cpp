@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "blocks_support.hpp"
-#include "superblock/model.hpp"
+#include "superblock/host/model.hpp"
 
 namespace {
 std::atomic<bool> g_counting{false};

@@ -9,6 +9,6 @@ superblock_add_test(engine_tests SOURCES
 # Accelerator mode: compiles generated code with the system compiler; the build's plugins.
 superblock_add_test(accelerate_tests SOURCES test_accelerate.cpp
   PLUGINS superblock_std superblock_aero superblock_adaptive)
-target_include_directories(accelerate_tests PRIVATE "${PROJECT_SOURCE_DIR}/core/src")
+target_include_directories(accelerate_tests PRIVATE "${PROJECT_SOURCE_DIR}/core")
 # Replaces the global operator new to count allocations: its own executable.
 superblock_add_test(engine_alloc_tests SOURCES test_no_alloc.cpp)

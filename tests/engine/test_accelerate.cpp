@@ -1,4 +1,4 @@
-// Accelerator mode (accelerate(), core/src/accelerate.cpp): the generated and compiled plan gives
+// Accelerator mode (accelerate(), core/accelerate/accelerate.cpp): the generated and compiled plan gives
 // the interpreted plan's samples and metrics bit for bit, on the thesis scenarios with each solver
 // (rk4 and euler step themselves; dopri5 runs odeint on the generated stage), with noise, with
 // blocks that write no code; a failing block and a non-finite signal are reported as without it;
@@ -17,11 +17,11 @@
 
 #include "build_registry.hpp"
 #include "test_blocks.hpp"
-#include "superblock/diagram.hpp"
-#include "superblock/engine.hpp"
-#include "superblock/model.hpp"
-#include "superblock/plugin_loader.hpp"
-#include "accelerate.hpp"  // core/src: stepsItself()
+#include "superblock/host/diagram.hpp"
+#include "superblock/host/engine.hpp"
+#include "superblock/host/model.hpp"
+#include "superblock/host/plugin_loader.hpp"
+#include "accelerate/accelerate.hpp"  // core/: stepsItself()
 
 namespace {
 

@@ -14,11 +14,11 @@
 #include <utility>
 #include <vector>
 
-#include "superblock/block_type.hpp"
-#include "superblock/diagram.hpp"
-#include "superblock/engine.hpp"
-#include "superblock/model.hpp"
-#include "superblock/registry.hpp"
+#include "superblock/host/block_type.hpp"
+#include "superblock/host/diagram.hpp"
+#include "superblock/host/engine.hpp"
+#include "superblock/host/model.hpp"
+#include "superblock/host/registry.hpp"
 
 namespace sbtest {
 

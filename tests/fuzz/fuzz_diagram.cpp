@@ -5,10 +5,10 @@
 #include <cstdint>
 
 #include "fuzz_support.hpp"
-#include "superblock/diagram.hpp"
-#include "superblock/engine.hpp"
-#include "superblock/error.hpp"
-#include "superblock/model.hpp"
+#include "superblock/host/diagram.hpp"
+#include "superblock/host/engine.hpp"
+#include "superblock/sdk/error.hpp"
+#include "superblock/host/model.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const auto file = fuzz_support::write("input.json", data, size);

@@ -21,11 +21,11 @@
 #include <vector>
 
 #include "fuzz_support.hpp"
-#include "superblock/block.hpp"
-#include "superblock/block_type.hpp"
-#include "superblock/diagram.hpp"
-#include "superblock/error.hpp"
-#include "superblock/registry.hpp"
+#include "superblock/sdk/block.hpp"
+#include "superblock/host/block_type.hpp"
+#include "superblock/host/diagram.hpp"
+#include "superblock/sdk/error.hpp"
+#include "superblock/host/registry.hpp"
 
 namespace {
 

@@ -8,8 +8,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "superblock/diagram.hpp"
-#include "superblock/registry.hpp"
+#include "superblock/host/diagram.hpp"
+#include "superblock/host/registry.hpp"
 
 namespace loader_test {
 

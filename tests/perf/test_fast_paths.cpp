@@ -1,5 +1,5 @@
 // The engine's fast paths give the same results as the straightforward ones. Stage pruning
-// (core/src/simulate_internal.hpp: at solver stages only the Continuous blocks that feed a state
+// (core/simulate/simulate_internal.hpp: at solver stages only the Continuous blocks that feed a state
 // derivative run)
 // must leave every logged sample bit for bit unchanged, with each solver, on the flagship and on
 // a generated chain mixing continuous and discrete blocks; and it must actually prune. The same
@@ -12,12 +12,12 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "superblock/diagram.hpp"
-#include "superblock/engine.hpp"
-#include "superblock/model.hpp"
+#include "superblock/host/diagram.hpp"
+#include "superblock/host/engine.hpp"
+#include "superblock/host/model.hpp"
 #include "build_registry.hpp"
-#include "superblock/registry.hpp"
-#include "simulate_internal.hpp"  // core/src: the stage-pruning switch
+#include "superblock/host/registry.hpp"
+#include "simulate/simulate_internal.hpp"  // core/: the stage-pruning switch
 
 namespace {
 

@@ -9,11 +9,11 @@
 #include <gtest/gtest.h>
 
 #include "flagship_fused.hpp"
-#include "superblock/diagram.hpp"
-#include "superblock/engine.hpp"
-#include "superblock/model.hpp"
-#include "superblock/plugin_loader.hpp"
-#include "superblock/registry.hpp"
+#include "superblock/host/diagram.hpp"
+#include "superblock/host/engine.hpp"
+#include "superblock/host/model.hpp"
+#include "superblock/host/plugin_loader.hpp"
+#include "superblock/host/registry.hpp"
 
 namespace {
 

@@ -9,9 +9,9 @@
 
 #include "alloc_counter.hpp"
 #include "reliability_registry.hpp"
-#include "superblock/diagram.hpp"
-#include "superblock/engine.hpp"
-#include "superblock/model.hpp"
+#include "superblock/host/diagram.hpp"
+#include "superblock/host/engine.hpp"
+#include "superblock/host/model.hpp"
 
 namespace {
 

@@ -4,8 +4,8 @@
 
 #include <filesystem>
 
-#include "superblock/plugin_loader.hpp"
-#include "superblock/registry.hpp"
+#include "superblock/host/plugin_loader.hpp"
+#include "superblock/host/registry.hpp"
 
 namespace testsupport {
 

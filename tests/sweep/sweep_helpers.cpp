@@ -4,7 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "superblock/sweep.hpp"
+#include "superblock/host/sweep.hpp"
 
 namespace sbtest {
 

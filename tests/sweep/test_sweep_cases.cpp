@@ -5,8 +5,8 @@
 #include <fstream>
 #include <numbers>
 
-#include "superblock/random.hpp"
-#include "superblock/sweep.hpp"
+#include "superblock/host/random.hpp"
+#include "superblock/host/sweep.hpp"
 
 namespace sw = superblock::sweep;
 

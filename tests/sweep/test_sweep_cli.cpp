@@ -12,8 +12,8 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
-#include "superblock/random.hpp"
-#include "superblock/sweep.hpp"
+#include "superblock/host/random.hpp"
+#include "superblock/host/sweep.hpp"
 #include "sweep_helpers.hpp"
 
 extern char** environ;

@@ -8,7 +8,7 @@
 #include <thread>
 #include <vector>
 
-#include "superblock/sweep_dealer.hpp"
+#include "superblock/host/sweep_dealer.hpp"
 
 namespace sw = superblock::sweep;
 

@@ -3,7 +3,7 @@
 // through scripts/design_study.sh and scripts/noise_study.sh.
 #include <gtest/gtest.h>
 
-#include "superblock/sweep.hpp"
+#include "superblock/host/sweep.hpp"
 #include "sweep_helpers.hpp"
 
 namespace fs = std::filesystem;

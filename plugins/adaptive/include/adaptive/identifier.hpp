@@ -11,7 +11,7 @@
 
 #include "adaptive/data_conditioning.hpp"
 #include "adaptive/hagglund_estimator.hpp"
-#include "superblock/lti.hpp"
+#include "superblock/host/analysis/lti.hpp"
 
 namespace adaptive {
 

@@ -1,0 +1,96 @@
+// A loaded diagram (format superblock/1): the hierarchy as written, with every parameter already
+// evaluated and every element located in its source file. Produced by loadDiagram(), consumed by
+// compile(). No block objects exist yet at this stage.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+#include <nlohmann/json.hpp>
+
+#include "superblock/sdk/error.hpp"
+#include "superblock/sdk/params.hpp"
+#include "superblock/sdk/sample_time.hpp"
+
+namespace superblock {
+
+class Registry;
+
+// A diagram variable: a number, a vector/matrix, or a string (file names).
+struct Variable {
+  bool is_string = false;
+  Eigen::MatrixXd number;  // scalar: 1x1
+  std::string text;
+  std::filesystem::path base_dir;  // directory of the file that wrote a string value (for paths)
+  Location where;
+};
+using Scope = std::map<std::string, Variable>;
+
+struct SimulationSpec {
+  double t_final = 10.0;
+  std::string solver = "rk4";   // rk4 | euler | dopri5
+  double step = 0.001;          // base step (s); fixed-step size, and the grid of sample hits
+  double rtol = 1e-6;           // dopri5
+  double atol = 1e-9;           // dopri5
+  std::uint64_t seed = 1;
+  double log_interval = 0.0;    // 0: every base step
+  Location where;
+};
+
+struct BlockNode;
+
+struct DiagramNode {
+  std::string name;
+  std::filesystem::path file;   // the file it came from; for inline sub-diagrams, the including file
+  std::string pointer;          // "" for a file root, else the pointer of the inline object
+  Scope variables;              // after overrides (--set, or the superblock's params)
+  std::vector<BlockNode> blocks;
+  struct Connection {
+    std::string from;  // "block.port" as written
+    std::string to;
+    Location where;
+  };
+  std::vector<Connection> connections;
+  struct Log {
+    std::string signal;  // "block.port", may descend into superblocks: "ctrl.k1.y"
+    std::string name;    // column name; defaults to the signal string
+    std::string group;   // optional grouping for reports
+    Location where;
+  };
+  std::vector<Log> logs;
+  std::optional<SimulationSpec> simulation;  // top level only
+  nlohmann::json resolved;  // top level only: the JSON with sub-diagram files inlined, params evaluated
+};
+
+struct BlockNode {
+  std::string id;
+  std::string type;
+  std::string path;                    // full path from the root: "ctrl/intlim"
+  Location where;                      // file + pointer of the block object, block_path = path
+  Params params;                       // evaluated, defaults filled (empty for SuperBlock)
+  std::optional<SampleTime> sample_time;  // as written on the block (or in its params)
+  Location sample_time_where;
+  std::unique_ptr<DiagramNode> sub;    // SuperBlock only
+};
+
+struct LoadOptions {
+  // --set VAR=VALUE on the top diagram; VAR must be a declared variable.
+  std::map<std::string, std::string> set;
+  std::optional<double> t_final;
+  std::optional<std::uint64_t> seed;
+};
+
+// Load and check a diagram file: JSON syntax, format, keys, parameter kinds and shapes, block types
+// (against the registry), sub-diagram files (recursion is an error). Throws Error.
+DiagramNode loadDiagram(const std::filesystem::path& file, const Registry& registry,
+                        const LoadOptions& options = {});
+// The same, from JSON already in memory; `file` is used for messages and relative paths.
+DiagramNode loadDiagram(const nlohmann::json& doc, const std::filesystem::path& file,
+                        const Registry& registry, const LoadOptions& options = {});
+
+}  // namespace superblock

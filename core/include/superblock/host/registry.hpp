@@ -1,0 +1,49 @@
+// Block types keyed by type id, filled by plugins.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "superblock/host/block_type.hpp"
+
+namespace superblock {
+
+struct PluginInfo {
+  std::string name;
+  std::string version;
+  int api = 0;
+  std::string file;  // shared library path; empty for types registered in-process
+  std::string description;
+  std::vector<std::string> blocks;
+};
+
+class Registry {
+ public:
+  // A new registry holds the structural types of the core: SuperBlock, Inport and Outport.
+  Registry();
+  // Adds a type on behalf of a plugin. A type id already present is Error(Plugin) naming both
+  // plugins. Types registered while no plugin is current belong to "builtin".
+  void add(BlockTypeInfo info);
+  const BlockTypeInfo* find(const std::string& type) const;
+  // Throws Error(UnknownBlockType) with a "did you mean" suggestion; `where` locates the use.
+  const BlockTypeInfo& get(const std::string& type, const Location& where) const;
+  std::vector<std::string> types() const;  // sorted
+  const std::string& pluginOf(const std::string& type) const;
+
+  const std::vector<PluginInfo>& plugins() const { return plugins_; }
+  // Used by the plugin loader around a plugin's registerBlocks().
+  void beginPlugin(PluginInfo info);
+  void endPlugin();
+
+ private:
+  std::map<std::string, BlockTypeInfo> types_;
+  std::map<std::string, std::string> owner_;
+  std::vector<PluginInfo> plugins_;
+  std::string current_ = "builtin";
+};
+
+// Registers SuperBlock, Inport and Outport (core/registry/builtin_blocks.cpp). Called by Registry().
+void registerBuiltinBlocks(Registry& registry);
+
+}  // namespace superblock

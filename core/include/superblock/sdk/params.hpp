@@ -1,0 +1,79 @@
+// Parameter declarations (what a block type accepts) and evaluated parameter values (what a block
+// instance receives). Values are evaluated from the diagram's JSON before the block is created.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+#include <nlohmann/json.hpp>
+
+#include "superblock/sdk/error.hpp"
+
+namespace superblock {
+
+enum class ParamKind {
+  Scalar,   // a number or expression
+  Integer,  // a number or expression with an integral value
+  Boolean,  // true/false, or a number/expression (0 is false)
+  Vector,   // an array of numbers/expressions; a scalar is taken as a 1-vector
+  Matrix,   // an array of rows; a scalar is a 1x1 matrix; a flat array is a single row
+  String,   // a string; an identifier naming a string variable resolves to that variable
+  Path,     // a String naming a file, resolved relative to the file that wrote it
+};
+
+const char* toString(ParamKind kind);
+
+struct ParamSpec {
+  std::string name;
+  ParamKind kind = ParamKind::Scalar;
+  nlohmann::json default_value;       // null: required
+  std::string unit;                   // e.g. "s", "rad/s", "deg"; empty when dimensionless
+  std::string doc;                    // one line
+  std::vector<std::string> choices;   // allowed values for String parameters, empty = any
+};
+
+// One evaluated parameter value.
+struct ParamValue {
+  ParamKind kind = ParamKind::Scalar;
+  Eigen::MatrixXd number;  // Scalar/Integer/Boolean: 1x1, Vector: n x 1, Matrix: r x c
+  std::string text;        // String, Path (Path: already resolved to an absolute or cwd-relative path)
+  bool given = false;      // false when the default was used
+  Location where;          // file and pointer of the value (or of the block when defaulted)
+};
+
+// The evaluated parameters of one block instance, as handed to a block factory.
+// Getters throw Error(ParamKind) if the parameter is not declared with a compatible kind.
+class Params {
+ public:
+  Params() = default;
+  Params(std::string block_type, Location block_where, std::map<std::string, ParamValue> values);
+
+  bool has(const std::string& name) const;    // declared and present (given or defaulted)
+  bool given(const std::string& name) const;  // written in the diagram
+  double scalar(const std::string& name) const;
+  long integer(const std::string& name) const;
+  bool boolean(const std::string& name) const;
+  Eigen::VectorXd vector(const std::string& name) const;
+  Eigen::MatrixXd matrix(const std::string& name) const;
+  const std::string& string(const std::string& name) const;
+  const ParamValue& value(const std::string& name) const;
+
+  // Throws Error(ParamValue) naming the file, the parameter's JSON pointer and the block path.
+  [[noreturn]] void fail(const std::string& name, const std::string& message) const;
+  // Throws Error(ParamValue) located at the block itself.
+  [[noreturn]] void failBlock(const std::string& message) const;
+
+  const std::string& blockType() const { return type_; }
+  const Location& blockLocation() const { return where_; }
+  const std::map<std::string, ParamValue>& all() const { return values_; }
+
+ private:
+  std::string type_;
+  Location where_;
+  std::map<std::string, ParamValue> values_;
+};
+
+}  // namespace superblock

@@ -1,0 +1,164 @@
+#include "load/loader_json.hpp"
+
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <vector>
+
+namespace superblock::detail {
+
+std::pair<std::size_t, std::size_t> lineColumn(const std::string& text, std::size_t index) {
+  index = std::min(index, text.size());
+  std::size_t line = 1;
+  std::size_t line_start = 0;
+  for (std::size_t i = 0; i < index; ++i)
+    if (text[i] == '\n') {
+      ++line;
+      line_start = i + 1;
+    }
+  return {line, index - line_start + 1};
+}
+
+std::string childPointer(const std::string& pointer, const std::string& key) {
+  std::string out = pointer + "/";
+  for (char c : key) {
+    if (c == '~')
+      out += "~0";
+    else if (c == '/')
+      out += "~1";
+    else
+      out += c;
+  }
+  return out;
+}
+
+std::string childPointer(const std::string& pointer, std::size_t index) {
+  return pointer + "/" + std::to_string(index);
+}
+
+std::string jsonTypeName(const Json& value) {
+  if (value.is_number()) return "a number";
+  if (value.is_string()) return "a string";
+  if (value.is_boolean()) return "a boolean";
+  if (value.is_array()) return "an array";
+  if (value.is_object()) return "an object";
+  return "null";
+}
+
+namespace {
+
+// Follows the parser's events to know the pointer of the value being read, so that a repeated key
+// (which nlohmann silently overwrites) can be reported where it is.
+class DuplicateKeyCheck {
+ public:
+  bool operator()(int, nlohmann::detail::parse_event_t event, Json& parsed) {
+    using E = nlohmann::detail::parse_event_t;
+    switch (event) {
+      case E::object_start:
+        enterValue();
+        stack_.push_back({true, {}, {}, 0});
+        break;
+      case E::array_start:
+        enterValue();
+        stack_.push_back({false, {}, {}, 0});
+        break;
+      case E::key: {
+        Frame& f = stack_.back();
+        f.key = parsed.get<std::string>();
+        if (!f.keys.insert(f.key).second) duplicate_ = {pointer(stack_.size() - 1), f.key};
+        break;
+      }
+      case E::value:
+        enterValue();
+        break;
+      case E::object_end:
+      case E::array_end:
+        stack_.pop_back();
+        break;
+    }
+    return true;
+  }
+
+  // The first duplicate: pointer of the object and the key.
+  const std::optional<std::pair<std::string, std::string>>& duplicate() const { return duplicate_; }
+
+ private:
+  struct Frame {
+    bool is_object;
+    std::set<std::string> keys;
+    std::string key;
+    std::size_t next_index;  // arrays: index of the next element
+    std::size_t index = 0;   // arrays: index of the current element
+  };
+
+  void enterValue() {
+    if (stack_.empty()) return;
+    Frame& f = stack_.back();
+    if (!f.is_object) f.index = f.next_index++;
+  }
+
+  // Pointer of the container at depth `depth` (0 = root).
+  std::string pointer(std::size_t depth) const {
+    std::string p;
+    for (std::size_t i = 0; i < depth; ++i) {
+      const Frame& f = stack_[i];
+      p = f.is_object ? childPointer(p, f.key) : childPointer(p, f.index);
+    }
+    return p;
+  }
+
+  std::vector<Frame> stack_;
+  std::optional<std::pair<std::string, std::string>> duplicate_;
+};
+
+std::string stripNlohmannPrefix(const std::string& what) {
+  // "[json.exception.parse_error.101] parse error at line 2, column 10: syntax error ..."
+  const auto colon = what.find(": ");
+  return colon == std::string::npos ? what : what.substr(colon + 2);
+}
+
+}  // namespace
+
+Json parseJsonText(const std::string& text, const std::string& file) {
+  DuplicateKeyCheck check;
+  Json doc;
+  try {
+    doc = Json::parse(text, std::ref(check));
+  } catch (const nlohmann::json::parse_error& e) {
+    const auto [line, column] = lineColumn(text, e.byte == 0 ? 0 : e.byte - 1);
+    throw Error(ErrorCode::Json, {file, "", ""},
+                "invalid JSON at line " + std::to_string(line) + ", column " +
+                    std::to_string(column) + ": " + stripNlohmannPrefix(e.what()));
+  } catch (const nlohmann::json::out_of_range& e) {
+    // "number overflow parsing '1e400'": no byte offset, so locate the literal in the text.
+    const std::string what = e.what();
+    const auto q1 = what.find('\''), q2 = what.rfind('\'');
+    const std::string literal = q1 != std::string::npos && q2 > q1 ? what.substr(q1 + 1, q2 - q1 - 1) : "";
+    const auto at = literal.empty() ? std::string::npos : text.find(literal);
+    if (e.id != 406 || at == std::string::npos)
+      throw Error(ErrorCode::Json, {file, "", ""}, "invalid JSON: " + stripNlohmannPrefix(what));
+    const auto [line, column] = lineColumn(text, at);
+    throw Error(ErrorCode::Json, {file, "", ""},
+                "invalid JSON at line " + std::to_string(line) + ", column " + std::to_string(column) +
+                    ": number " + literal + " is out of the range of a double (|x| < 1.8e308)");
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(ErrorCode::Json, {file, "", ""}, "invalid JSON: " + stripNlohmannPrefix(e.what()));
+  }
+  if (const auto& dup = check.duplicate())
+    throw Error(ErrorCode::Json, {file, dup->first, ""},
+                "key '" + dup->second + "' appears more than once in this object");
+  return doc;
+}
+
+std::optional<std::string> readTextFile(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) return std::nullopt;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::ostringstream s;
+  s << in.rdbuf();
+  if (in.bad()) return std::nullopt;
+  return s.str();
+}
+
+}  // namespace superblock::detail

@@ -1,0 +1,155 @@
+// Run output: DIR/signals.csv (header, then one row per logged step, numbers as the shortest
+// round-trip text, so equal runs give byte-identical files) and DIR/run.json (what ran, how, and
+// how it ended).
+#include <fstream>
+#include <system_error>
+
+#include <QByteArray>
+#include <QCryptographicHash>
+
+#include "superblock/host/engine.hpp"
+#include "superblock/host/model.hpp"
+#include "superblock/host/registry.hpp"
+#include "superblock/host/signal_files.hpp"
+
+#include "output/csv_text.hpp"
+#include "registry/plugins_json.hpp"
+
+namespace superblock {
+
+std::string jsonHash(const nlohmann::json& doc) {
+  const std::string text = doc.dump();  // object keys sorted: canonical
+  const QByteArray digest = QCryptographicHash::hash(
+      QByteArray(text.data(), static_cast<qsizetype>(text.size())), QCryptographicHash::Sha256);
+  return digest.toHex().toStdString();
+}
+
+namespace {
+
+using detail::appendField;
+using detail::appendNumber;
+
+nlohmann::json variableJson(const Variable& v) {
+  if (v.is_string) return v.text;
+  const Eigen::MatrixXd& m = v.number;
+  if (m.rows() == 1 && m.cols() == 1) return m(0, 0);
+  if (m.cols() == 1) {
+    nlohmann::json a = nlohmann::json::array();
+    for (Eigen::Index i = 0; i < m.rows(); ++i) a.push_back(m(i, 0));
+    return a;
+  }
+  nlohmann::json rows = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    nlohmann::json row = nlohmann::json::array();
+    for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(m(i, j));
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+void writeFile(const std::filesystem::path& file, const std::string& text) {
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  if (out) out.write(text.data(), static_cast<std::streamsize>(text.size()));
+  out.close();
+  if (!out) throw Error(ErrorCode::Io, {file.string(), "", "", -1.0}, "cannot write " + file.string());
+}
+
+}  // namespace
+
+void writeRun(const std::filesystem::path& dir, const DiagramNode& diagram, const Model& model,
+              const RunResult& result, const Registry& registry,
+              const std::vector<std::string>& command_line) {
+  writeRun(dir, diagram, model, result, registry, command_line, SignalFormat::Csv);
+}
+
+void writeRun(const std::filesystem::path& dir, const DiagramNode& diagram, const Model& model,
+              const RunResult& result, const Registry& registry,
+              const std::vector<std::string>& command_line, SignalFormat format) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir))
+    throw Error(ErrorCode::Io, {dir.string(), "", "", -1.0},
+                "cannot create the output folder " + dir.string() +
+                    (ec ? ": " + ec.message() : std::string()));
+
+  if (format == SignalFormat::Mat) {
+    writeSignalsMat(dir / signalFileName(format), result);
+  } else {
+    // signals.csv, written in chunks through one reused buffer: a long run's file is not held
+    // in memory twice (samples and text), and no page of it is touched more than once.
+    const std::filesystem::path file = dir / "signals.csv";
+    std::ofstream out(file, std::ios::binary | std::ios::trunc);
+    constexpr std::size_t kChunk = 1 << 18;
+    std::string csv;
+    csv.reserve(kChunk + 4096);
+    const auto flush = [&] {
+      if (out) out.write(csv.data(), static_cast<std::streamsize>(csv.size()));
+      csv.clear();
+    };
+    const std::size_t ncol = result.columns.size();
+    for (std::size_t c = 0; c < ncol; ++c) {
+      if (c) csv += ',';
+      appendField(csv, result.columns[c]);
+    }
+    csv += '\n';
+    for (std::size_t row = 0; row < result.rows(); ++row) {
+      const double* v = result.samples.data() + row * ncol;
+      for (std::size_t c = 0; c < ncol; ++c) {
+        if (c) csv += ',';
+        appendNumber(csv, v[c]);
+      }
+      csv += '\n';
+      if (csv.size() >= kChunk) flush();
+    }
+    flush();
+    out.close();
+    if (!out) throw Error(ErrorCode::Io, {file.string(), "", "", -1.0}, "cannot write " + file.string());
+  }
+
+  // run.json
+  const SimulationSpec& sim = model.simulation();
+  nlohmann::json j;
+  j["format"] = "superblock-run/1";
+  j["status"] = result.complete ? "complete" : "incomplete";
+  if (result.error) {
+    const Error& e = *result.error;
+    j["error"] = {{"code", toString(e.code())},
+                  {"message", e.message()},
+                  {"block_path", e.where().block_path},
+                  {"time", e.where().time >= 0.0 ? nlohmann::json(e.where().time) : nlohmann::json()}};
+  } else {
+    j["error"] = nullptr;
+  }
+  j["diagram"] = {{"file", diagram.file.string()},
+                  {"name", diagram.name},
+                  {"hash", jsonHash(diagram.resolved)}};
+  j["resolved"] = diagram.resolved;
+  // The top-level variables as the loader resolved them (it keeps their written shape).
+  if (diagram.resolved.is_object() && diagram.resolved.contains("variables")) {
+    j["variables"] = diagram.resolved["variables"];
+  } else {
+    nlohmann::json vars = nlohmann::json::object();
+    for (const auto& [name, v] : diagram.variables) vars[name] = variableJson(v);
+    j["variables"] = std::move(vars);
+  }
+  j["seed"] = sim.seed;
+  j["solver"] = {{"name", sim.solver},
+                 {"step", sim.step},
+                 {"rtol", sim.rtol},
+                 {"atol", sim.atol},
+                 {"log_interval", sim.log_interval > 0.0 ? sim.log_interval : sim.step}};
+  j["t_final"] = sim.t_final;
+  j["t_end"] = result.t_end;
+  j["rows"] = result.rows();
+  j["columns"] = result.columns;
+  j["groups"] = result.groups;  // per column, its log entry's "group" (for reports)
+  j["signals_file"] = signalFileName(format);
+  j["wall_time_s"] = result.wall_time_s;
+  j["plugins"] = detail::pluginsJson(registry);
+  j["engine_version"] = kEngineVersion;
+  j["command_line"] = command_line;
+  j["metrics"] = result.metrics;
+  writeFile(dir / "run.json", j.dump(2) + "\n");
+}
+
+}  // namespace superblock

@@ -1,0 +1,54 @@
+#include "superblock/host/registry.hpp"
+
+namespace superblock {
+
+Registry::Registry() { registerBuiltinBlocks(*this); }
+
+void Registry::beginPlugin(PluginInfo info) {
+  current_ = info.name;
+  plugins_.push_back(std::move(info));
+}
+
+void Registry::endPlugin() { current_ = "builtin"; }
+
+void Registry::add(BlockTypeInfo info) {
+  if (info.type.empty()) throw Error(ErrorCode::Plugin, {}, "plugin '" + current_ + "' registered a block type with an empty id");
+  if (!info.create)
+    throw Error(ErrorCode::Plugin, {},
+                "plugin '" + current_ + "' registered block type '" + info.type + "' without a factory");
+  auto it = owner_.find(info.type);
+  if (it != owner_.end())
+    throw Error(ErrorCode::Plugin, {},
+                "block type '" + info.type + "' is provided by both plugin '" + it->second +
+                    "' and plugin '" + current_ + "'");
+  owner_[info.type] = current_;
+  std::string type = info.type;
+  types_.emplace(std::move(type), std::move(info));
+}
+
+const BlockTypeInfo* Registry::find(const std::string& type) const {
+  auto it = types_.find(type);
+  return it == types_.end() ? nullptr : &it->second;
+}
+
+const BlockTypeInfo& Registry::get(const std::string& type, const Location& where) const {
+  if (const BlockTypeInfo* info = find(type)) return *info;
+  throw Error(ErrorCode::UnknownBlockType, where,
+              "unknown block type '" + type + "'" + didYouMean(type, types()) +
+                  " (run 'superblock blocks' to list the loaded types)");
+}
+
+std::vector<std::string> Registry::types() const {
+  std::vector<std::string> out;
+  out.reserve(types_.size());
+  for (const auto& [name, _] : types_) out.push_back(name);
+  return out;
+}
+
+const std::string& Registry::pluginOf(const std::string& type) const {
+  static const std::string none;
+  auto it = owner_.find(type);
+  return it == owner_.end() ? none : it->second;
+}
+
+}  // namespace superblock
