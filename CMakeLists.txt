@@ -29,6 +29,9 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR
 set(SUPERBLOCK_PLUGIN_OUTPUT_DIR "${PROJECT_BINARY_DIR}/${SUPERBLOCK_PLUGIN_INSTALL_DIR}")
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
+# The plugin API version (the metadata's "api", SUPERBLOCK_PLUGIN_IID): bump it on any
+# binary-incompatible change to the SDK (core/include/superblock/sdk).
+set(SUPERBLOCK_PLUGIN_API 2)
 include(cmake/SuperblockPlugin.cmake)
 
 add_subdirectory(core)

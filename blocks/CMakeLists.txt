@@ -1,6 +1,10 @@
 # The standard block library, itself a plugin loaded through the same interface as users' plugins.
-file(GLOB SUPERBLOCK_STD_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+# WIP (SDK conversion): the converted sources; back to a GLOB when all are.
+set(SUPERBLOCK_STD_SOURCES gain.cpp sum.cpp integrator.cpp)
 if(SUPERBLOCK_STD_SOURCES)
-  superblock_add_plugin(superblock_std METADATA std_blocks.json SOURCES ${SUPERBLOCK_STD_SOURCES})
+  superblock_add_plugin(superblock_std NAME std VERSION 0.1.0
+    DESCRIPTION "Standard block library: sources, math, routing, continuous and discrete linear systems, nonlinearities"
+    SOURCES ${SUPERBLOCK_STD_SOURCES}
+    KERNELS kernels/math.hpp kernels/continuous.hpp)
   install(TARGETS superblock_std LIBRARY DESTINATION ${SUPERBLOCK_PLUGIN_INSTALL_DIR})
 endif()

@@ -2,7 +2,7 @@
 // (a scalar, broadcast to every element).
 #pragma once
 
-#include "block_util.hpp"
+#include "superblock/sdk.hpp"
 
 namespace superblock::stdblocks {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <vector>
 
-#include "block_util.hpp"
+#include "superblock/sdk.hpp"
 
 namespace superblock::stdblocks {
 

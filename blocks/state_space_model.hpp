@@ -5,7 +5,7 @@
 #include <memory>
 #include <string>
 
-#include "block_util.hpp"
+#include "superblock/sdk.hpp"
 
 namespace superblock::stdblocks {
 

@@ -11,8 +11,11 @@ add_library(superblock_core SHARED ${SUPERBLOCK_CORE_SOURCES})
 add_library(Superblock::core ALIAS superblock_core)
 set_target_properties(superblock_core PROPERTIES OUTPUT_NAME superblock EXPORT_NAME core
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+configure_file(include/superblock/sdk/api.hpp.in "${PROJECT_BINARY_DIR}/include/superblock/sdk/api.hpp" @ONLY)
+install(FILES "${PROJECT_BINARY_DIR}/include/superblock/sdk/api.hpp" DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/superblock/sdk)
 target_include_directories(superblock_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # The stages include each other's private headers by folder: "compile/compile_internal.hpp".
 target_include_directories(superblock_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -29,7 +32,7 @@ target_compile_definitions(superblock_core PRIVATE
 install(TARGETS superblock_core EXPORT SuperblockTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY include/superblock DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/superblock DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} PATTERN "*.in" EXCLUDE)
 
 # MAT-file output (--format mat) through Debian's libmatio, in a module the core loads on first
 # use (output/signal_mat_module.cpp): lib/superblock/libsuperblock_mat.so, in the build and install trees.

@@ -12,7 +12,7 @@
 namespace superblock::cli {
 
 namespace {
-std::string portNames(const std::vector<PortSpec>& ports) {
+std::string portNames(const std::vector<PortDoc>& ports) {
   if (ports.empty()) return "-";
   std::string s;
   for (const auto& p : ports) s += (s.empty() ? "" : ",") + p.name;
@@ -45,12 +45,22 @@ const char* ruleText(SampleTimeRule rule) {
   return "";
 }
 
-std::string portTable(const std::vector<PortSpec>& ports) {
+std::string portTable(const std::vector<PortDoc>& ports) {
   if (ports.empty()) return "none\n";
   std::string s = "\n\n| port | width | doc |\n|---|---|---|\n";
-  for (const auto& p : ports)
-    s += "| `" + p.name + "` | " + (p.width >= 0 ? std::to_string(p.width) : "inferred") + " | " +
-         cell(p.doc) + " |\n";
+  for (const auto& p : ports) {
+    const std::string width = p.width >= 0 ? std::to_string(p.width) : p.width_rule.empty() ? "inferred" : p.width_rule;
+    const std::string doc = p.doc + (p.when.empty() ? "" : " (only when " + p.when + ")");
+    s += "| `" + p.name + "` | " + cell(width) + " | " + cell(doc) + " |\n";
+  }
+  return s;
+}
+
+// "> 0", ">= -1 and <= 1", or "".
+std::string limits(const ParamSpec& p) {
+  std::string s;
+  if (p.min) s = (p.min_exclusive ? "> " : ">= ") + num(*p.min);
+  if (p.max) s += (s.empty() ? "" : " and ") + std::string(p.max_exclusive ? "< " : "<= ") + num(*p.max);
   return s;
 }
 
@@ -106,6 +116,7 @@ std::string markdown(const Registry& registry) {
             for (const auto& c : p.choices) list += (list.empty() ? "" : ", ") + ("`" + c + "`");
             doc += (doc.empty() ? "" : " ") + ("(one of " + list + ")");
           }
+          if (const std::string l = limits(p); !l.empty()) doc += (doc.empty() ? "" : " ") + ("(" + l + ")");
           s += "| `" + p.name + "` | " + toString(p.kind) + " | " +
                (p.default_value.is_null() ? std::string("required") : "`" + cell(jsonText(p.default_value)) + "`") +
                " | " + cell(p.unit) + " | " + cell(doc) + " |\n";
@@ -118,6 +129,7 @@ std::string markdown(const Registry& registry) {
       if (info.metrics.empty()) s += "none\n";
       for (std::size_t i = 0; i < info.metrics.size(); ++i)
         s += (i ? "; " : "") + ("`" + info.metrics[i].name + "`: " + info.metrics[i].doc) +
+             (info.metrics[i].when.empty() ? "" : " (only when " + info.metrics[i].when + ")") +
              (i + 1 == info.metrics.size() ? "\n" : "");
       if (!info.example.is_null()) s += "\n```json\n" + jsonText(info.example) + "\n```\n";
     }

@@ -17,9 +17,11 @@ function(superblock_add_test name)
     SUPERBLOCK_BINARY_DIR="${PROJECT_BINARY_DIR}"
     SUPERBLOCK_PLUGIN_DIR="${SUPERBLOCK_PLUGIN_OUTPUT_DIR}"
     SUPERBLOCK_CLI="$<TARGET_FILE:superblock>")
-  if(ARG_PLUGINS)
-    add_dependencies(${name} ${ARG_PLUGINS})
-  endif()
+  foreach(p IN LISTS ARG_PLUGINS)  # WIP (SDK conversion): plugins not yet converted are skipped
+    if(TARGET ${p})
+      add_dependencies(${name} ${p})
+    endif()
+  endforeach()
   gtest_discover_tests(${name} WORKING_DIRECTORY "${PROJECT_BINARY_DIR}" DISCOVERY_TIMEOUT 60
     PROPERTIES ${ARG_PROPERTIES})
 endfunction()

@@ -27,6 +27,8 @@ const char* kindDef(ParamKind kind) {
     case ParamKind::Matrix: return "matrix";
     case ParamKind::String:
     case ParamKind::Path: return "string";
+    case ParamKind::Expressions: return "expressions";
+    case ParamKind::Object: return "object";
   }
   return "scalar";
 }
@@ -45,6 +47,10 @@ void coreDefs(Json& defs) {
                                {{"type", "array"}, {"items", {{"type", "array"}, {"items", defRef("scalar")}}}}}}};
   defs["string"] = {{"description", "a literal string, or the name of a string variable"},
                     {"type", "string"}};
+  defs["expressions"] = {{"description", "an expression (a string), or an array of them"},
+                         {"anyOf", {{{"type", "string"}}, {{"type", "array"}, {"items", {{"type", "string"}}}}}}};
+  defs["object"] = {{"description", "named values: each a number, expression, boolean, array, or {\"text\": string}"},
+                    {"type", "object"}};
   defs["value"] = {{"description", "a number, expression, string, vector or matrix"},
                    {"anyOf", {defRef("matrix"), {{"type", "string"}}}}};
   defs["sample_time"] = {
@@ -138,6 +144,9 @@ Json paramsSchema(const BlockTypeInfo& info) {
     Json s = defRef(kindDef(p.kind));
     s["description"] = paramDescription(p);
     if (!p.default_value.is_null()) s["default"] = p.default_value;
+    // Limits constrain a number as written (an expression is checked when the block is made).
+    if (p.min) s[p.min_exclusive ? "exclusiveMinimum" : "minimum"] = *p.min;
+    if (p.max) s[p.max_exclusive ? "exclusiveMaximum" : "maximum"] = *p.max;
     if (!p.choices.empty())  // a literal choice, or the name of a string variable
       s = {{"description", s["description"]},
            {"default", p.default_value},

@@ -21,12 +21,6 @@ Location at(const Location& where, const std::string& block_path) {
   return l;
 }
 
-std::string num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.12g", v);
-  return buf;
-}
-
 Compiler::Compiler(const DiagramNode& root, const Registry& registry)
     : root_(root), registry_(registry), model_(std::make_unique<Model>()) {}
 

@@ -145,7 +145,5 @@ class Compiler {
 bool splitEndpoint(const std::string& s, std::string& block, std::string& port);
 // Location of `where` with block_path set.
 Location at(const Location& where, const std::string& block_path);
-// Compact number for messages: 0.015, 1e-05.
-std::string num(double v);
 
 }  // namespace superblock

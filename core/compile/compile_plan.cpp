@@ -155,9 +155,8 @@ void Compiler::allocate() {
       const ModelSignal& s = m.signal_list_[mb.inputs[i]];
       mb.block->bindInput(i, m.signals_.data() + s.offset, s.width);
     }
-    mb.block->bindStates(mb.nx ? m.x_.data() + mb.x_offset : nullptr,
-                         mb.nx ? m.dx_.data() + mb.x_offset : nullptr,
-                         mb.nxd ? m.xd_.data() + mb.xd_offset : nullptr);
+    mb.block->bindStates(mb.nx ? m.x_.data() + mb.x_offset : nullptr, mb.nx ? m.dx_.data() + mb.x_offset : nullptr, mb.nx,
+                         mb.nxd ? m.xd_.data() + mb.xd_offset : nullptr, mb.nxd);
   }
 
   // Index lists for the step loop.

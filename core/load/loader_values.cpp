@@ -214,6 +214,44 @@ ParamValue evalParam(const ParamSpec& spec, const std::string& block_type, const
       out.text = t.text.empty() ? std::string() : resolvePath(t);
       return out;
     }
+    case ParamKind::Expressions: {
+      if (value.is_string()) {
+        out.texts.push_back(value.get<std::string>());
+        return out;
+      }
+      if (!value.is_array()) kindError("an expression (a string) or an array of them", jsonTypeName(value));
+      for (std::size_t i = 0; i < value.size(); ++i) {
+        if (!value[i].is_string())
+          throw Error(ErrorCode::ParamKind, Location{where.file, where.pointer + "/" + std::to_string(i), where.block_path, -1.0},
+                      what + "[" + std::to_string(i) + "] must be an expression (a string), got " + jsonTypeName(value[i]));
+        out.texts.push_back(value[i].get<std::string>());
+      }
+      return out;
+    }
+    case ParamKind::Object: {
+      if (!value.is_object()) kindError("an object of named values", jsonTypeName(value));
+      for (const auto& [key, field] : value.items()) {
+        Location at = where;
+        at.pointer += (nlohmann::json::json_pointer() / key).to_string();
+        ParamSpec fs;
+        fs.name = spec.name + "." + key;
+        if (field.is_boolean()) fs.kind = ParamKind::Boolean;
+        else if (field.is_array()) fs.kind = ParamKind::Matrix;
+        else if (field.is_object()) {
+          if (field.size() != 1 || !field.contains("text") || !field["text"].is_string())
+            throw Error(ErrorCode::ParamKind, at, what + ": '" + key + "' must be a number, expression, boolean, array or {\"text\": string}");
+          ParamValue text;
+          text.kind = ParamKind::String;
+          text.text = field["text"].get<std::string>();
+          text.given = given;
+          text.where = at;
+          out.fields.emplace_back(key, std::move(text));
+          continue;
+        }
+        out.fields.emplace_back(key, evalParam(fs, block_type, field, env, dir, at, given));
+      }
+      return out;
+    }
   }
   throw Error(ErrorCode::Internal, where, what + " has an unknown kind");
 }
@@ -293,6 +331,12 @@ Json paramJson(const ParamValue& v) {
     }
     case ParamKind::String:
     case ParamKind::Path: return v.text;
+    case ParamKind::Expressions: return v.texts;
+    case ParamKind::Object: {
+      Json o = Json::object();
+      for (const auto& [key, field] : v.fields) o[key] = field.kind == ParamKind::String ? Json{{"text", field.text}} : paramJson(field);
+      return o;
+    }
   }
   return nullptr;
 }

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <initializer_list>
+#include <limits>
+#include <string>
 
 namespace superblock {
 
@@ -14,6 +16,8 @@ const char* toString(ParamKind kind) {
     case ParamKind::Matrix: return "matrix";
     case ParamKind::String: return "string";
     case ParamKind::Path: return "path";
+    case ParamKind::Expressions: return "expressions";
+    case ParamKind::Object: return "object";
   }
   return "unknown";
 }
@@ -62,6 +66,13 @@ long Params::integer(const std::string& name) const {
       checked(*this, name, "integer", {ParamKind::Integer, ParamKind::Boolean}).number(0, 0));
 }
 
+int Params::integer32(const std::string& name) const {
+  const long v = integer(name);
+  if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
+    fail(name, std::to_string(v) + " is out of range; expected an integer of magnitude below 2^31");
+  return static_cast<int>(v);
+}
+
 bool Params::boolean(const std::string& name) const {
   return checked(*this, name, "boolean", {ParamKind::Boolean, ParamKind::Integer}).number(0, 0) !=
          0.0;
@@ -83,6 +94,14 @@ const std::string& Params::string(const std::string& name) const {
   return checked(*this, name, "string", {ParamKind::String, ParamKind::Path}).text;
 }
 
+const std::vector<std::string>& Params::expressions(const std::string& name) const {
+  return checked(*this, name, "expressions", {ParamKind::Expressions}).texts;
+}
+
+const ParamObject& Params::object(const std::string& name) const {
+  return checked(*this, name, "object", {ParamKind::Object}).fields;
+}
+
 void Params::fail(const std::string& name, const std::string& message) const {
   auto it = values_.find(name);
   Location where = it == values_.end() ? where_ : it->second.where;
@@ -92,6 +111,29 @@ void Params::fail(const std::string& name, const std::string& message) const {
 
 void Params::failBlock(const std::string& message) const {
   throw Error(ErrorCode::ParamValue, where_, message);
+}
+
+int commonLength(const Params& p, std::initializer_list<const char*> names) {
+  int n = -1;
+  const char* first = nullptr;
+  for (const char* name : names) {
+    const int len = static_cast<int>(p.vector(name).size());
+    if (len == 0) p.fail(name, std::string(name) + " is empty; give a scalar or one value per element");
+    if (len == 1) continue;
+    if (n < 0) {
+      n = len;
+      first = name;
+    } else if (len != n) {
+      p.fail(name, std::string(name) + " has " + std::to_string(len) + " elements but " + first +
+                       " has " + std::to_string(n) + "; give a scalar or one value per element");
+    }
+  }
+  return n;
+}
+
+Eigen::VectorXd broadcast(const Eigen::VectorXd& v, int n) {
+  if (v.size() == n) return v;
+  return Eigen::VectorXd::Constant(n, v(0));
 }
 
 }  // namespace superblock

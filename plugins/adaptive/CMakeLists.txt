@@ -10,10 +10,8 @@ set_target_properties(superblock_adaptive_kernels PROPERTIES POSITION_INDEPENDEN
 target_include_directories(superblock_adaptive_kernels PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(superblock_adaptive_kernels PUBLIC superblock_core superblock_lti Eigen3::Eigen)
 
-if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/adaptive_plugin.cpp")
-  superblock_add_plugin(superblock_adaptive METADATA adaptive_plugin.json SOURCES
-    adaptive_plugin.hpp adaptive_plugin.cpp
-    porter_pi_block.cpp hagglund_block.cpp performance_index_block.cpp block_params.cpp)
-  target_link_libraries(superblock_adaptive PRIVATE superblock_adaptive_kernels)
-  install(TARGETS superblock_adaptive LIBRARY DESTINATION ${SUPERBLOCK_PLUGIN_INSTALL_DIR})
-endif()
+superblock_add_plugin(superblock_adaptive NAME adaptive VERSION 0.1.0
+    DESCRIPTION "The adaptive half of Pineiro (1987): Porter's PI model-following law with INTLIM (CTRL), Hagglund's recursive identifier of the step-response matrix with the Section 4.4.5 signal conditioning (ADAPT), and the model-following performance index P-INDX of eq (4-10)."
+    SOURCES porter_pi_block.cpp hagglund_block.cpp performance_index_block.cpp block_params.cpp)
+target_link_libraries(superblock_adaptive PRIVATE superblock_adaptive_kernels)
+install(TARGETS superblock_adaptive LIBRARY DESTINATION ${SUPERBLOCK_PLUGIN_INSTALL_DIR})

@@ -1,9 +1,8 @@
 # The aero plugin: the AFTI/F-16 half of the thesis system (gain scheduler, time-varying airframe,
 # actuator rate canceller and monitor, flight-condition data file reader).
-superblock_add_plugin(superblock_aero
-  METADATA aero_plugin.json
+superblock_add_plugin(superblock_aero NAME aero VERSION 0.1.0
+  DESCRIPTION "Aircraft blocks for the Pineiro (1987) AFTI/F-16 system: flight-condition gain scheduler, time-varying state-space airframe, actuator rate canceller (R/CANC) and actuator monitor"
   SOURCES
-    aero_plugin.cpp
     aero_util.cpp
     flight_data.cpp
     gain_scheduler.cpp

@@ -1,57 +1,34 @@
-// FirstOrderLag: y = K/(tau s + 1) u, one continuous state per element.
-// The whole life of a block in a few lines: declare ports in the constructor, relate widths,
-// say what feeds through, allocate in initialize(), and compute without allocating in the loop.
-#include "superblock/host/block_type.hpp"
-#include "superblock/host/registry.hpp"
+// FirstOrderLag: y = K/(tau s + 1) u, elementwise. A whole block: its declaration (ports,
+// parameters, feedthrough, states, example), and its two step-loop methods.
+#include "superblock/sdk.hpp"
 
 namespace {
 
-using superblock::Block;
-using superblock::Params;
+using namespace superblock;
 
 class FirstOrderLag final : public Block {
  public:
-  explicit FirstOrderLag(const Params& p) : k_(p.scalar("K")), tau_(p.scalar("tau")), y0_(p.scalar("y0")) {
-    if (!(tau_ > 0.0)) p.fail("tau", "expected a positive time constant, got " + std::to_string(tau_));
-    addInput("u");
-    addOutput("y");
+  static auto declare() {
+    return Declaration<FirstOrderLag>("FirstOrderLag", "continuous",
+                                      "First-order lag K/(tau s + 1), elementwise. Example of a user plugin block.")
+        .param("K", &FirstOrderLag::k_, 1.0, "static gain")
+        .param("tau", &FirstOrderLag::tau_, required, "time constant").unit("s").above(0.0)
+        .param("y0", &FirstOrderLag::y0_, 0.0, "initial output")
+        .input("u", "input")
+        .output("y", "lagged output").sameWidthAs("u")
+        .feedthrough(none)
+        .continuousStates("one per element of u", [](const FirstOrderLag& b) { return b.inputWidth(0); })
+        .sampleTime(SampleTimeRule::Continuous)
+        .example(R"({"id": "lag", "params": {"K": 2.0, "tau": 0.5}})");
   }
 
-  void inferWidths(superblock::Widths& w) override {  // y has the width of u, either way round
-    if (w.in(0) >= 0) w.setOut(0, w.in(0));
-    if (w.out(0) >= 0) w.setIn(0, w.out(0));
-  }
-  bool feedthrough(int, int) const override { return false; }  // y depends on the state only
-  int continuousStates() const override { return inputWidth(0); }
-  void initialize(const superblock::InitContext&) override { x().setConstant(y0_); }
-
-  void output(const superblock::StepContext&) override { out(0) = x(); }
-  void derivatives(const superblock::StepContext&) override {
-    dx() = (k_ * in(0) - x()) / tau_;
-  }
+  void initialize(const InitContext&) override { x().setConstant(y0_); }
+  void output(const StepContext&) override { out(0) = x(); }
+  void derivatives(const StepContext&) override { dx() = (k_ * in(0) - x()) / tau_; }
 
  private:
-  double k_, tau_, y0_;
+  double k_ = 1.0, tau_ = 1.0, y0_ = 0.0;
 };
+SUPERBLOCK_BLOCK(FirstOrderLag);
 
 }  // namespace
-
-void registerFirstOrderLag(superblock::Registry& registry) {
-  superblock::BlockTypeInfo info;
-  info.type = "FirstOrderLag";
-  info.category = "continuous";
-  info.doc = "First-order lag K/(tau s + 1), elementwise. Example of a user plugin block.";
-  info.params = {
-      {"K", superblock::ParamKind::Scalar, 1.0, "", "static gain"},
-      {"tau", superblock::ParamKind::Scalar, nullptr, "s", "time constant, > 0"},
-      {"y0", superblock::ParamKind::Scalar, 0.0, "", "initial output"},
-  };
-  info.inputs = {{"u", -1, "input"}};
-  info.outputs = {{"y", -1, "lagged output, width of u"}};
-  info.sample_time = superblock::SampleTimeRule::Continuous;
-  info.feedthrough = "none";
-  info.states = "continuous: one per element of u";
-  info.example = {{"id", "lag"}, {"type", "FirstOrderLag"}, {"params", {{"K", 2.0}, {"tau", 0.5}}}};
-  info.create = [](const Params& p) { return std::make_unique<FirstOrderLag>(p); };
-  registry.add(std::move(info));
-}

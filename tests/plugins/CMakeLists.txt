@@ -1,9 +1,12 @@
 # Broken plugins, each in its own folder so that a test can point --plugin-path at exactly one.
 set(_fixture_root "${PROJECT_BINARY_DIR}/test-plugins")
 set(_fixture_targets "")
+# Hand-written Qt plugins (not superblock_add_plugin), so that their metadata can be wrong.
 foreach(name wrong_api duplicate throws)
-  superblock_add_plugin(fixture_${name} METADATA fixtures/${name}.json SOURCES fixtures/${name}.cpp)
-  set_target_properties(fixture_${name} PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${_fixture_root}/${name}")
+  add_library(fixture_${name} MODULE fixtures/${name}.cpp fixtures/${name}.json)
+  set_target_properties(fixture_${name} PROPERTIES AUTOMOC ON PREFIX "lib"
+    LIBRARY_OUTPUT_DIRECTORY "${_fixture_root}/${name}")
+  target_link_libraries(fixture_${name} PRIVATE superblock_core Qt6::Core)
   list(APPEND _fixture_targets fixture_${name})
 endforeach()
 # A "shared library" that is not one.

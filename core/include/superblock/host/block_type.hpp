@@ -1,5 +1,5 @@
-// A block type: its metadata (parameters, ports, rates, states, metrics, example) and its factory.
-// Plugins register block types in a Registry; the engine never switches on type names.
+// A block type as the registry holds it: the documentation derived from its declaration
+// (sdk/declare.hpp) and its factory. Plugins never build one; the engine never switches on type ids.
 #pragma once
 
 #include <functional>
@@ -9,15 +9,23 @@
 
 #include <nlohmann/json.hpp>
 
-#include "superblock/sdk/block.hpp"
-#include "superblock/sdk/params.hpp"
-#include "superblock/sdk/sample_time.hpp"
+#include "superblock/sdk/declare.hpp"
 
 namespace superblock {
 
 struct MetricSpec {
   std::string name;
   std::string doc;
+  std::string when;  // "" = always
+};
+
+// A declared port or list of ports, as documented.
+struct PortDoc {
+  std::string name;        // "u", a variadic list "u1..un", or how the instance names them
+  int width = -1;          // fixed width, or -1
+  std::string width_rule;  // "same as u", "columns of B", ... ("" when fixed or inferred)
+  std::string doc;
+  std::string when;        // the condition under which it exists ("" = always)
 };
 
 struct BlockTypeInfo {
@@ -25,15 +33,20 @@ struct BlockTypeInfo {
   std::string category;  // "sources", "math", "continuous", "discrete", "nonlinear", "routing", ...
   std::string doc;       // one paragraph
   std::vector<ParamSpec> params;
-  std::vector<PortSpec> inputs;   // as documented; variadic ports written like "u1..un"
-  std::vector<PortSpec> outputs;
+  std::vector<PortDoc> inputs;
+  std::vector<PortDoc> outputs;
   SampleTimeRule sample_time = SampleTimeRule::Inherited;
-  std::string feedthrough;        // e.g. "y from u" / "none" / "y from u when D != 0"
-  std::string states;             // e.g. "continuous: n = rows of A"
+  std::string feedthrough;  // "y from u", "none", "y from u when D != 0", ...
+  std::string states;       // "none", "continuous: one per element of u", ...
   std::vector<MetricSpec> metrics;
-  nlohmann::json example;         // a block object as written in a diagram
+  nlohmann::json example;   // a block object as written in a diagram
   std::function<std::unique_ptr<Block>(const Params&)> create;
+  std::shared_ptr<const detail::TypeRules> rules;
 };
+
+// The registry's entry of a declaration: every field derived from it. Error(Plugin) when the
+// declaration's example is not a JSON object or a feedthrough pair names no declared port.
+BlockTypeInfo describe(detail::DeclaredType declared);
 
 // The metadata as JSON (everything but the factory), as printed by `superblock blocks --json`.
 nlohmann::json toJson(const BlockTypeInfo& info);

@@ -25,6 +25,12 @@ class Registry {
   // Adds a type on behalf of a plugin. A type id already present is Error(Plugin) naming both
   // plugins. Types registered while no plugin is current belong to "builtin".
   void add(BlockTypeInfo info);
+  // Adds a declared type (sdk/declare.hpp): add<Gain>() in-process, or a plugin's registration.
+  void add(detail::DeclaredType declared) { add(describe(std::move(declared))); }
+  template <class T>
+  void add() {
+    add(detail::declareType<T>());
+  }
   const BlockTypeInfo* find(const std::string& type) const;
   // Throws Error(UnknownBlockType) with a "did you mean" suggestion; `where` locates the use.
   const BlockTypeInfo& get(const std::string& type, const Location& where) const;

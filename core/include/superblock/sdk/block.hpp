@@ -1,7 +1,10 @@
-// The block interface that every block type implements, in the engine and in plugins.
+// The block interface that every block type implements, in the engine and in plugins. A block type
+// is declared once (declare.hpp): its ports, parameters, feedthrough, states and metrics; the
+// defaults of the virtual methods below answer from that declaration.
 //
 // Call order for one block instance (the engine guarantees it):
-//   1. constructor (from the factory, with evaluated Params): declare ports with addInput/addOutput
+//   1. creation (declare.hpp): default constructor, declared parameters read into their members,
+//      setup(params) if the type has one, ports made from the declaration
 //   2. inferWidths(w)       repeatedly, until no port width changes; all widths known afterwards
 //   3. feedthrough(i, j), continuousStates(), discreteStates()   queried once, after widths
 //                           (inputWidth()/outputWidth() are valid from here on)
@@ -22,6 +25,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -30,6 +34,7 @@
 
 #include "superblock/sdk/error.hpp"
 #include "superblock/sdk/sample_time.hpp"
+#include "superblock/sdk/widths.hpp"
 
 namespace superblock {
 
@@ -39,25 +44,14 @@ struct PortSpec {
   std::string doc;
 };
 
-// Width inference view handed to Block::inferWidths. -1 means not yet known.
-class Widths {
- public:
-  Widths(std::vector<int>& in, std::vector<int>& out) : in_(in), out_(out) {}
-  int numInputs() const { return static_cast<int>(in_.size()); }
-  int numOutputs() const { return static_cast<int>(out_.size()); }
-  int in(int i) const { return in_.at(i); }
-  int out(int j) const { return out_.at(j); }
-  // Set a width; setting a different width than a known one throws Error(Width).
-  void setIn(int i, int width);
-  void setOut(int j, int width);
-  bool changed() const { return changed_; }
-  void resetChanged() { changed_ = false; }
-
- private:
-  std::vector<int>& in_;
-  std::vector<int>& out_;
-  bool changed_ = false;
-};
+class Block;
+class Params;
+namespace detail {
+struct TypeRules;
+struct PortRule;
+void configure(Block&, const std::shared_ptr<const TypeRules>&, const Params&);
+void makePorts(Block&);
+}  // namespace detail
 
 // What a block gets before t=0.
 struct InitContext {
@@ -82,17 +76,19 @@ class Block {
   Block(const Block&) = delete;
   Block& operator=(const Block&) = delete;
 
-  // ---- declared ports (fixed by the constructor) ----
+  // ---- ports, made from the declaration ----
   const std::vector<PortSpec>& inputs() const { return inputs_; }
   const std::vector<PortSpec>& outputs() const { return outputs_; }
 
-  // ---- before t=0 ----
-  // Default: sets every declared fixed port width. Override to relate widths (y same as u, ...).
+  // ---- before t=0; the defaults answer from the declaration ----
+  // The declared widths: fixed, computed, or the same as another port's. Override to relate
+  // widths in other ways (the helpers of widths.hpp), calling Block::inferWidths(w) for the rest.
   virtual void inferWidths(Widths& w);
-  // Whether output j depends on input i at the same instant. Default: true (conservative).
+  // Whether output j depends on input i at the same instant: the declared pairs (every pair when
+  // none is declared).
   virtual bool feedthrough(int input, int output) const;
-  virtual int continuousStates() const { return 0; }
-  virtual int discreteStates() const { return 0; }
+  virtual int continuousStates() const;
+  virtual int discreteStates() const;
   virtual void initialize(const InitContext& ctx) { (void)ctx; }
 
   // ---- step loop ----
@@ -102,21 +98,20 @@ class Block {
 
   // ---- after the run ----
   virtual void finish(const StepContext& ctx) { (void)ctx; }
-  virtual nlohmann::json metrics() const { return nullptr; }
+  // The declared metrics that hold for this instance, as an object; null when there are none.
+  virtual nlohmann::json metrics() const;
 
   // ---- engine side: binding of ports and states (called by the engine only) ----
   void bindInput(int i, const double* data, int width);
   void bindOutput(int j, double* data, int width);
-  void bindStates(double* x, double* dx, double* xd);
+  void bindStates(double* x, double* dx, int nx, double* xd, int nxd);
   int inputWidth(int i) const { return in_width_[i]; }
+  // The declaration's rules (null for a block made without one).
+  const detail::TypeRules* typeRules() const { return rules_.get(); }
   int outputWidth(int j) const { return out_width_[j]; }
 
  protected:
   Block() = default;
-
-  // Declare ports in the constructor. width -1: inferred.
-  int addInput(std::string name, int width = -1, std::string doc = {});
-  int addOutput(std::string name, int width = -1, std::string doc = {});
 
   // Views of the bound signals and states (valid from initialize() on).
   Eigen::Map<const Eigen::VectorXd> in(int i) const {
@@ -127,11 +122,23 @@ class Block {
   }
   const double* inData(int i) const { return in_ptr_[i]; }
   double* outData(int j) { return out_ptr_[j]; }
-  Eigen::Map<Eigen::VectorXd> x() { return Eigen::Map<Eigen::VectorXd>(x_, continuousStates()); }
-  Eigen::Map<Eigen::VectorXd> dx() { return Eigen::Map<Eigen::VectorXd>(dx_, continuousStates()); }
-  Eigen::Map<Eigen::VectorXd> xd() { return Eigen::Map<Eigen::VectorXd>(xd_, discreteStates()); }
+  Eigen::Map<Eigen::VectorXd> x() { return Eigen::Map<Eigen::VectorXd>(x_, nx_); }
+  Eigen::Map<Eigen::VectorXd> dx() { return Eigen::Map<Eigen::VectorXd>(dx_, nx_); }
+  Eigen::Map<Eigen::VectorXd> xd() { return Eigen::Map<Eigen::VectorXd>(xd_, nxd_); }
+  // Where the block was written (file, pointer, path), for located errors before t=0.
+  const Location& where() const { return where_; }
+  double* xData() { return x_; }
+  double* dxData() { return dx_; }
+  double* xdData() { return xd_; }
 
  private:
+  friend void detail::configure(Block&, const std::shared_ptr<const detail::TypeRules>&, const Params&);
+  friend void detail::makePorts(Block&);
+  friend class Interpreter;
+  std::shared_ptr<const detail::TypeRules> rules_;
+  std::vector<const detail::PortRule*> in_rules_, out_rules_;  // the declaration of each port
+  Location where_;
+  int rounds_ = 0;  // inferWidths calls (the declared input widths are set from the second on)
   std::vector<PortSpec> inputs_;
   std::vector<PortSpec> outputs_;
   std::vector<const double*> in_ptr_;
@@ -141,6 +148,7 @@ class Block {
   double* x_ = nullptr;
   double* dx_ = nullptr;
   double* xd_ = nullptr;
+  int nx_ = 0, nxd_ = 0;
 };
 
 }  // namespace superblock

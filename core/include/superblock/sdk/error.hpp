@@ -52,11 +52,16 @@ class Error : public std::runtime_error {
   const std::string& message() const noexcept { return message_; }
   // CLI exit code: 1 for failures while running (Numerical, BlockFailure), 2 for invalid input.
   int exitCode() const noexcept;
+  // The input port of the block that a Width error is about (-1: none); the compiler adds the
+  // block and port that feed it.
+  int port() const noexcept { return port_; }
+  void setPort(int input) noexcept { port_ = input; }
 
  private:
   ErrorCode code_;
   Location where_;
   std::string message_;
+  int port_ = -1;
 };
 
 // Formats "file: pointer: block 'path': at t=..: message" (the text of Error::what()).

@@ -1,33 +1,35 @@
-// The plugin interface. A plugin is a Qt plugin (QPluginLoader) whose metadata file declares:
-//   {"name": "std", "version": "1.0.0", "api": 1, "description": "...", "blocks": ["Gain", ...]}
+// The plugin interface. A plugin is a Qt plugin (QPluginLoader) whose metadata declares
+//   {"name": "std", "version": "1.0.0", "api": 2, "description": "...", "blocks": ["Gain", ...]}
+// superblock_add_plugin (cmake/SuperblockPlugin.cmake) writes both: the metadata, with the block
+// list read from the sources' declarations, and the plugin object, which registers every type of
+// the plugin's SUPERBLOCK_BLOCK(...) lines. A plugin author writes neither.
+//
 // The loader checks the interface id, the api version and the block list against the registry
 // BEFORE it instantiates the plugin, then checks that registerBlocks() added exactly those types.
-//
-//   class MyPlugin : public QObject, public superblock::BlockPlugin {
-//     Q_OBJECT
-//     Q_PLUGIN_METADATA(IID SUPERBLOCK_PLUGIN_IID FILE "my_plugin.json")
-//     Q_INTERFACES(superblock::BlockPlugin)
-//    public:
-//     void registerBlocks(superblock::Registry& registry) override;
-//   };
 #pragma once
+
+#include <vector>
 
 #include <QtPlugin>
 
-#include "superblock/host/registry.hpp"
+#include "superblock/sdk/api.hpp"
+#include "superblock/sdk/declare.hpp"
 
 namespace superblock {
 
-// Bump the trailing number together with kPluginApiVersion on any binary-incompatible change to
-// Block, BlockTypeInfo, Params or Registry.
-#define SUPERBLOCK_PLUGIN_IID "org.superblock.BlockPlugin/1"
-inline constexpr int kPluginApiVersion = 1;
+class Registry;
 
 class BlockPlugin {
  public:
   virtual ~BlockPlugin() = default;
   virtual void registerBlocks(Registry& registry) = 0;
 };
+
+namespace detail {
+// Adds the declared types to the registry (libsuperblock); `kernels` is the text of the plugin's
+// kernel headers (accelerator mode), or null.
+void registerTypes(Registry& registry, const std::vector<DeclareFn>& types, const char* kernels);
+}  // namespace detail
 
 }  // namespace superblock
 

@@ -42,4 +42,15 @@ class StepHints {
   virtual bool outputHeldBetweenMajorSteps() const { return false; }
 };
 
+// Blocks whose update() does nothing say so, and the engine leaves them out of the update pass:
+// class Gain final : public superblock::Block, public superblock::NoUpdate.
+struct NoUpdate : StepHints {
+  bool needsUpdate() const override { return false; }
+};
+// ... and those whose output() is moreover a function of the inputs and the time alone, so the
+// engine may compute it only when something reads it: class Sum final : public Block, public Memoryless.
+struct Memoryless : NoUpdate {
+  bool outputOnDemand() const override { return true; }
+};
+
 }  // namespace superblock
