@@ -101,6 +101,7 @@ class Compiler {
   void wire();
   std::string slotName(int node, bool input, int port) const;  // "id.port" as in its diagram
   // compile_widths.cpp
+  std::string producerOf(int out_slot) const;
   void inferWidths();
   // compile_aliases.cpp
   void resolveAliases();

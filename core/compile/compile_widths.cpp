@@ -11,6 +11,27 @@ namespace {
 std::string widthText(int w) { return w < 0 ? "?" : std::to_string(w); }
 }  // namespace
 
+// "block.port" of the executing output behind output slot `out` (through superblock ports and
+// their Inport/Outport aliases), or "" when nothing drives it.
+std::string Compiler::producerOf(int out) const {
+  for (std::size_t hops = 0; out >= 0 && hops <= nodes_.size(); ++hops) {
+    const OutSlot& o = out_slots_[static_cast<std::size_t>(out)];
+    const Node& n = nodes_[static_cast<std::size_t>(o.node)];
+    if (n.role == NodeRole::SuperBlock) {
+      out = in_slots_[nodes_[n.port_nodes_out[o.port]].in_base].driver;
+    } else if (n.role == NodeRole::InnerInport) {
+      int next = -1;
+      for (const Node& sb : nodes_)
+        for (std::size_t k = 0; k < sb.port_nodes_in.size(); ++k)
+          if (&nodes_[sb.port_nodes_in[k]] == &n) next = in_slots_[sb.in_base + k].driver;
+      out = next;
+    } else {
+      return n.path + "." + n.out_names[o.port];
+    }
+  }
+  return "";
+}
+
 void Compiler::inferWidths() {
   std::vector<int> in, out;
   auto portWidths = [&](const Node& n) {
@@ -63,6 +84,10 @@ void Compiler::inferWidths() {
           throw Error(e.code(), n.where,
                       "block type '" + n.src->type + "': " + e.message() + " (widths " +
                           portWidths(n) + ")");
+        // A mismatch on an input: name the block and port that produce its signal too.
+        if (e.code() == ErrorCode::Width && e.port() >= 0 && e.port() < n.numIn())
+          if (const std::string from = producerOf(in_slots_[n.in_base + e.port()].driver); !from.empty())
+            throw Error(e.code(), l, e.message() + " ('" + n.in_names[e.port()] + "' is fed by '" + from + "')");
         throw;
       } catch (const std::exception& e) {
         throw Error(ErrorCode::Plugin, n.where,
