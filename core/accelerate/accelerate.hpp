@@ -1,6 +1,6 @@
 // The accelerated plan: the model's passes as compiled functions (accelerate(), engine.hpp).
 // Internal to the core. The layout of SbCall and SbEnv is repeated in the generated source
-// (accelerate.cpp, kPrelude); kAbi is bumped when either changes.
+// (code_writer.cpp, kPrelude); kAbi is bumped when either changes.
 #pragma once
 
 #include <cstdint>
@@ -40,6 +40,7 @@ class AcceleratedPlan {
   using StageFn = void (*)(const SbEnv*, const double* x, double* dx, double t, long tick);
   using StepFn = void (*)(const SbEnv*, double* x, double t, double h, long tick);
 
+  AcceleratedPlan();  // plan_cache.cpp, where QLibrary is complete
   ~AcceleratedPlan();
 
   // The major-step outputs of every due block, in order (Model::outputs at ctx.major), after
@@ -79,7 +80,8 @@ class AcceleratedPlan {
   bool cached = false;  // the library was already in the cache
 
  private:
-  friend class Accelerator;
+  friend class Accelerator;                                  // code_writer.cpp: the tables
+  friend void loadPlan(AcceleratedPlan&, const std::string&);  // plan_cache.cpp: the library
   SbEnv env_{};
   std::vector<double> numbers_;
   std::vector<void*> fields_;
