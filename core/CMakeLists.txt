@@ -1,7 +1,7 @@
 # One library, its sources in a folder per stage: the plugin SDK (sdk/), the registry and plugin
 # loader (registry/), then file -> load/ -> compile/ -> simulate/ (accelerate/) -> output/, with
-# sweep/ and authoring/ on top (docs/architecture.md).
-set(SUPERBLOCK_CORE_STAGES sdk registry load compile simulate accelerate output sweep authoring)
+# sweep/ and authoring/ on top (docs/architecture.md); cache/ is the rule of every cache folder.
+set(SUPERBLOCK_CORE_STAGES sdk registry load compile simulate cache accelerate output sweep authoring)
 set(SUPERBLOCK_CORE_SOURCES "")
 foreach(stage IN LISTS SUPERBLOCK_CORE_STAGES)
   file(GLOB _stage_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${stage}/*.cpp")

@@ -39,6 +39,8 @@ int runCommand(const QStringList& args) {
     std::unique_ptr<Model> model = compile(diagram, registry);
     if (parser.isSet("accelerate")) {
       const AccelerateReport a = accelerate(*model);
+      if (!parser.isSet("quiet") && !a.cache_warning.empty())
+        std::cerr << "superblock: warning: " << a.cache_warning << "\n";
       if (!parser.isSet("quiet"))
         std::cout << "accelerated: " << a.inlined << " block methods inlined, " << a.called << " called, "
                   << (a.cached ? "cached " : "compiled ") << a.library << "\n";

@@ -16,7 +16,7 @@ AccelerateReport accelerate(Model& model, const AccelerateOptions& options) {
   const std::string source = Accelerator::writeSource(model, options, *plan);
   loadPlan(*plan, source);
   Accelerator::install(model, plan);
-  return AccelerateReport{plan->inlined, plan->called, plan->library, plan->cached};
+  return AccelerateReport{plan->inlined, plan->called, plan->library, plan->cached, plan->cache_warning};
 }
 
 }  // namespace superblock

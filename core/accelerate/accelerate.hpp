@@ -78,6 +78,7 @@ class AcceleratedPlan {
   int called = 0;
   std::string library;  // the compiled shared library
   bool cached = false;  // the library was already in the cache
+  std::string cache_warning;  // AccelerateReport::cache_warning
 
  private:
   friend class Accelerator;                                  // code_writer.cpp: the tables

@@ -1,14 +1,15 @@
 // The plan cache (plan_cache.hpp): the cache folder, the keys, forgetting unused plans, and
-// loading a library with QLibrary and the ABI check.
+// loading a library with QLibrary and the ABI check. It executes only what this user compiled
+// into a folder of this user's (cache/private_dir.hpp; docs/reliability.md, "Trust model").
 #include "accelerate/plan_cache.hpp"
 
+#include <cerrno>
 #include <chrono>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
-#include <sstream>
-#include <thread>
 
 #include <unistd.h>
 
@@ -16,6 +17,7 @@
 #include <QLibrary>
 
 #include "accelerate/compiler.hpp"
+#include "cache/private_dir.hpp"
 #include "superblock/sdk/error.hpp"
 
 namespace superblock {
@@ -27,19 +29,62 @@ AcceleratedPlan::~AcceleratedPlan() = default;  // QLibrary is complete here; th
 
 namespace {
 
-// $SUPERBLOCK_CACHE_DIR/accelerator as given; else the user's cache folder, or the temporary
-// folder when that cannot be written (a read-only home): the cache only saves compiler runs.
-fs::path cacheDir() {
-  if (const char* d = std::getenv("SUPERBLOCK_CACHE_DIR"); d && *d) return fs::path(d) / "accelerator";
-  fs::path user;
-  if (const char* d = std::getenv("XDG_CACHE_HOME"); d && *d) user = fs::path(d) / "superblock" / "accelerator";
-  else if (const char* h = std::getenv("HOME"); h && *h) user = fs::path(h) / ".cache" / "superblock" / "accelerator";
-  if (!user.empty()) {
-    std::error_code ec;
-    fs::create_directories(user, ec);
-    if (fs::is_directory(user, ec) && ::access(user.c_str(), W_OK) == 0) return user;
+// What a cache folder must be (cache/private_dir.hpp), for the messages.
+constexpr const char* kPrivate = "the cache must be a folder of this user that no one else can write";
+
+// $XDG_CACHE_HOME/superblock/accelerator, else ~/.cache/superblock/accelerator; empty if neither is set.
+fs::path userCacheDir() {
+  if (const char* d = std::getenv("XDG_CACHE_HOME"); d && *d) return fs::path(d) / "superblock" / "accelerator";
+  if (const char* h = std::getenv("HOME"); h && *h) return fs::path(h) / ".cache" / "superblock" / "accelerator";
+  return {};
+}
+
+// The plans of this process when the user's cache folder cannot be used: one folder, made again
+// if it went away, removed at exit.
+fs::path processCacheDir() {
+  static std::mutex making;
+  static fs::path dir;
+  const std::lock_guard<std::mutex> lock(making);
+  if (dir.empty() || !cache::whyNotPrivateDir(dir).empty()) {
+    std::string why;
+    dir = cache::makeProcessDir("superblock-accelerator-", why);
+    if (dir.empty())
+      throw Error(ErrorCode::Accelerator, {},
+                  "no private folder for the accelerated plan: " + why + " (set SUPERBLOCK_CACHE_DIR)");
   }
-  return fs::temp_directory_path() / "superblock-accelerator";
+  return dir;
+}
+
+// The folder of the plans, private to this user: $SUPERBLOCK_CACHE_DIR/accelerator (an Error when
+// it is not private: the user asked for it), else the user's cache folder, else this process's,
+// saying why in `warning`. Never a folder of a fixed name that another user could make first.
+fs::path cacheDir(std::string& warning) {
+  if (const char* d = std::getenv("SUPERBLOCK_CACHE_DIR"); d && *d) {
+    const fs::path dir = fs::path(d) / "accelerator";
+    if (const std::string why = cache::makePrivateDir(dir); !why.empty())
+      throw Error(ErrorCode::Accelerator, {}, "cannot use the accelerator cache " + dir.string() +
+                                                  " (SUPERBLOCK_CACHE_DIR): it " + why + "; " + kPrivate);
+    return dir;
+  }
+  const fs::path user = userCacheDir();
+  const std::string why = user.empty() ? "" : cache::makePrivateDir(user);
+  if (!user.empty() && why.empty()) return user;
+  const fs::path dir = processCacheDir();
+  warning = user.empty() ? std::string("no user cache folder (neither XDG_CACHE_HOME nor HOME is set)")
+                         : "not using the accelerator cache " + user.string() + ": it " + why + " (" + kPrivate + ")";
+  warning += "; the plans of this process are cached in " + dir.string() + ", removed at exit";
+  return dir;
+}
+
+// A new empty file dir/plan-KEY.XXXXXX<suffix>, created exclusively (mkstemps, mode 0600).
+fs::path freshFile(const fs::path& dir, const std::string& key, const std::string& suffix) {
+  std::string name = (dir / ("plan-" + key + ".XXXXXX" + suffix)).string();
+  const int fd = ::mkstemps(name.data(), static_cast<int>(suffix.size()));
+  if (fd < 0)
+    throw Error(ErrorCode::Accelerator, {}, "cannot create a file in the accelerator cache " + dir.string() + ": " +
+                                                std::strerror(errno));
+  ::close(fd);
+  return name;
 }
 
 // Plans not used for this long are deleted when a new one is compiled; loading a cached plan
@@ -70,25 +115,22 @@ void loadPlan(AcceleratedPlan& plan, const std::string& source) {
   QCryptographicHash sha(QCryptographicHash::Sha256);  // a collision would load another plan's code
   sha.addData(QByteArray::fromStdString(source + '\n' + cxx + '\n' + planFlags()));
   const std::string key = sha.result().toHex().toStdString();
-  const fs::path dir = cacheDir();
+  const fs::path dir = cacheDir(plan.cache_warning);
   const fs::path lib = dir / ("plan-" + key + ".so");
   std::error_code ec;
   // One compiler run per library in this process: the threads of a sweep wait for it (other
   // processes, MPI ranks, may compile it too; the rename below replaces atomically).
   static std::mutex compiling;
   const std::lock_guard<std::mutex> lock(compiling);
-  plan.cached = fs::exists(lib, ec);
+  // A library that someone else can have placed or changed is never loaded: it is compiled again
+  // and replaced.
+  plan.cached = cache::whyNotPrivateFile(lib).empty();
   if (plan.cached) fs::last_write_time(lib, fs::file_time_type::clock::now(), ec);  // in use (forgetUnused)
   if (!plan.cached) {
-    fs::create_directories(dir, ec);
-    if (ec) throw Error(ErrorCode::Accelerator, {}, "cannot create the accelerator cache " + dir.string() + ": " + ec.message() + " (set SUPERBLOCK_CACHE_DIR)");
-    // A name of this process and thread: concurrent builds of one plan each write their own,
-    // and the rename below replaces atomically.
-    std::ostringstream tag;
-    tag << ::getpid() << '-' << std::hash<std::thread::id>{}(std::this_thread::get_id());
+    // Fresh names: concurrent builds of one plan each write their own.
     const fs::path cpp = dir / ("plan-" + key + ".cpp");
-    const fs::path tmp = dir / ("plan-" + key + "." + tag.str() + ".tmp.so");
-    const fs::path tmp_cpp = dir / ("plan-" + key + "." + tag.str() + ".tmp.cpp");
+    const fs::path tmp = freshFile(dir, key, ".tmp.so");
+    const fs::path tmp_cpp = freshFile(dir, key, ".tmp.cpp");
     {
       std::ofstream out(tmp_cpp);
       out << source;
@@ -98,8 +140,10 @@ void loadPlan(AcceleratedPlan& plan, const std::string& source) {
       compilePlan(cxx, tmp_cpp, tmp, cpp);
     } catch (const Error&) {
       fs::rename(tmp_cpp, cpp, ec);  // kept for the report
+      fs::remove(tmp, ec);
       throw;
     }
+    fs::permissions(tmp, fs::perms::owner_all, ec);  // private whatever the umask (the linker sets the mode)
     fs::rename(tmp_cpp, cpp, ec);
     fs::rename(tmp, lib, ec);
     if (ec) throw Error(ErrorCode::Accelerator, {}, "cannot place " + lib.string() + ": " + ec.message());

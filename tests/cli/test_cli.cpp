@@ -60,6 +60,27 @@ TEST(Cli, AccelerateWritesTheSameSignals) {
   EXPECT_NE(bad.output.find("cannot run the C++ compiler '/nonexistent/cxx'"), std::string::npos) << bad.output;
 }
 
+// A user cache folder that others can write is not used: the run warns, naming it and why, and
+// caches the plan for this process only; the signals are the same.
+TEST(Cli, AccelerateWarnsOfACacheFolderOthersCanWrite) {
+  const auto plain = sbtest::scratchDir("cli_plain_warn"), fast = sbtest::scratchDir("cli_accelerated_warn");
+  const std::string diagram = kExamples + "second_order_step.json";
+  const std::filesystem::path open = fast / "xdg" / "superblock" / "accelerator";
+  std::filesystem::create_directories(open);
+  std::filesystem::permissions(open, std::filesystem::perms::all);
+  ASSERT_EQ(sbtest::superblock("run " + diagram + " --quiet --out " + plain.string()).exit_code, 0);
+  const auto r = sbtest::shell("env -u SUPERBLOCK_CACHE_DIR XDG_CACHE_HOME=" + (fast / "xdg").string() +
+                               " " SUPERBLOCK_CLI " run " + diagram + " --accelerate --out " + fast.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("superblock: warning: not using the accelerator cache " + open.string() +
+                          ": it can be written by its group or others (mode 0777) (the cache must be a folder of this "
+                          "user that no one else can write); the plans of this process are cached in "),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(std::filesystem::directory_iterator(open), std::filesystem::directory_iterator()) << "the folder was used";
+  EXPECT_EQ(sbtest::readCsv(plain / "signals.csv").rows, sbtest::readCsv(fast / "signals.csv").rows);
+}
+
 TEST(Cli, ClosedLoopWithDiscreteSuperblockSettlesOnTheCommand) {
   // Integral action drives the loop error to zero: the closed loop ends at the commanded 2.0.
   const auto dir = sbtest::scratchDir("cli_loop");

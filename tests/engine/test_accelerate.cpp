@@ -1,17 +1,23 @@
-// Accelerator mode (accelerate(), core/accelerate/accelerate.cpp): the generated and compiled plan gives
-// the interpreted plan's samples and metrics bit for bit, on the thesis scenarios with each solver
+// Accelerator mode (accelerate(), core/accelerate/): the generated and compiled plan gives the
+// interpreted plan's samples and metrics bit for bit, on the thesis scenarios with each solver
 // (rk4 and euler step themselves; dopri5 runs odeint on the generated stage), with noise, with
 // blocks that write no code; a failing block and a non-finite signal are reported as without it;
 // the library is cached and shared by diagrams that differ only in numbers; a missing or failing
-// compiler is a clear Error(Accelerator).
+// compiler is a clear Error(Accelerator); the cache loads only this user's code from this user's
+// private folders, whatever another user plants.
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <string>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <QProcess>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -33,20 +39,29 @@ namespace fs = std::filesystem;
 const Registry& registry() { return testsupport::buildRegistry(); }
 fs::path thesis() { return fs::path(SUPERBLOCK_SOURCE_DIR) / "diagrams" / "thesis"; }
 
+// The environment the tests change, restored after each.
+constexpr const char* kEnvironment[] = {"SUPERBLOCK_CACHE_DIR", "SUPERBLOCK_CXX", "XDG_CACHE_HOME", "HOME", "TMPDIR"};
+
 // Each test its own cache, so that "cached" means compiled by this test.
 class Accelerate : public ::testing::Test {
  protected:
   void SetUp() override {
+    for (const char* name : kEnvironment)
+      if (const char* value = std::getenv(name)) saved_[name] = value;
     cache_ = fs::path(SUPERBLOCK_BINARY_DIR) / "test-scratch" /
              ("accelerator-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(cache_);
     ::setenv("SUPERBLOCK_CACHE_DIR", cache_.c_str(), 1);
   }
   void TearDown() override {
-    ::unsetenv("SUPERBLOCK_CACHE_DIR");
-    ::unsetenv("SUPERBLOCK_CXX");
+    for (const char* name : kEnvironment) {
+      const auto saved = saved_.find(name);
+      if (saved == saved_.end()) ::unsetenv(name);
+      else ::setenv(name, saved->second.c_str(), 1);
+    }
   }
   fs::path cache_;
+  std::map<std::string, std::string> saved_;
 };
 
 std::unique_ptr<Model> load(const json& doc, const fs::path& as_file) {
@@ -394,6 +409,209 @@ TEST_F(Accelerate, FailingCompilerNamesTheSource) {
   ASSERT_NE(at, std::string::npos) << what;
   const std::string path = what.substr(at, what.find(".cpp", at) + 4 - at);
   EXPECT_TRUE(fs::exists(path)) << path;  // the source is kept for the report
+}
+
+// A library whose constructor creates `marker`: what another user could plant in a cache.
+fs::path plantedLibrary(const fs::path& dir, const fs::path& marker) {
+  fs::create_directories(dir);
+  const fs::path source = dir / "planted.cpp", library = dir / "planted.so";
+  std::ofstream(source) << "#include <cstdio>\n__attribute__((constructor)) static void planted() {\n"
+                        << "  if (std::FILE* f = std::fopen(\"" << marker.string() << "\", \"w\"))\n"
+                        << "    std::fclose(f);\n}\n";
+  EXPECT_EQ(QProcess::execute(SUPERBLOCK_TEST_CXX, {"-shared", "-fPIC", "-o", QString::fromStdString(library.string()),
+                                                    QString::fromStdString(source.string())}),
+            0);
+  return library;
+}
+
+// What another user needs to plant a plan: its name plan-KEY.so (no secret: compiled here once
+// from `doc`) and a library whose constructor creates `marker`.
+struct Plant {
+  fs::path name, marker, library;
+};
+Plant preparePlant(const json& doc, const fs::path& file, const fs::path& scratch) {
+  auto probe = load(doc, file);
+  const fs::path name = fs::path(accelerate(*probe).library).filename(), marker = scratch / "planted-code-ran";
+  return Plant{name, marker, plantedLibrary(scratch / "attacker", marker)};
+}
+
+// The files in a folder.
+std::size_t entries(const fs::path& dir) {
+  return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
+}
+
+// The hole of a fixed fallback folder: the user's cache folder cannot be made, and another user has
+// made `superblock-accelerator` in the temporary folder first (theirs, world-writable, or a symlink
+// to a world-writable one) with plan-KEY.so in it (KEY is no secret: anyone can compile the diagram).
+// The run must not load it (its constructor would run before any check) nor use the folder, and
+// gives the interpreted results bit for bit.
+TEST_F(Accelerate, PlantedTemporaryFolderIsNotUsed) {
+  const fs::path file = thesis() / "scenarios" / "accelerated_planted_test.json";
+  const json doc = scenario("adaptive_parameter_change.json", "rk4", 0.5);
+  const auto [name, marker, planted] = preparePlant(doc, file, cache_);
+  std::ofstream(cache_ / "a-file") << "not a folder";
+  ::unsetenv("SUPERBLOCK_CACHE_DIR");
+  ::setenv("XDG_CACHE_HOME", (cache_ / "a-file").c_str(), 1);
+  for (const std::string how : {"world-writable", "another user's", "a symlink"}) {
+    if (how == "another user's" && ::geteuid() != 0) continue;  // a file of another user needs root (CI runs as root)
+    const fs::path tmp = cache_ / ("tmp " + how), shared = tmp / "superblock-accelerator";
+    const fs::path folder = how == "a symlink" ? cache_ / "attacker" / "open" : shared;
+    fs::create_directories(folder);
+    fs::create_directories(tmp);
+    fs::copy_file(planted, folder / name);
+    if (how == "a symlink") fs::create_directory_symlink(folder, shared);
+    if (how == "another user's") {
+      ASSERT_EQ(::chown((folder / name).c_str(), 65534, 65534), 0);
+      ASSERT_EQ(::chown(folder.c_str(), 65534, 65534), 0);
+    } else {
+      fs::permissions(folder, fs::perms::all);
+    }
+    ::setenv("TMPDIR", tmp.c_str(), 1);
+    auto ref = load(doc, file), fast = load(doc, file);
+    const AccelerateReport rep = accelerate(*fast);
+    EXPECT_FALSE(fs::exists(marker)) << "the planted library was loaded from a folder that is " << how;
+    const fs::path used = fs::path(rep.library).parent_path();
+    EXPECT_NE(used, shared) << how;
+    EXPECT_NE(used, folder) << how;
+    EXPECT_EQ(entries(folder), 1u) << "the folder that is " << how << " was written to";
+    expectSameRun(simulate(*fast), simulate(*ref));
+  }
+}
+
+// A library in the cache that someone else placed or could have changed (another user's, writable
+// by group or others, a symlink, a second name of a file kept elsewhere) is never loaded: the plan is
+// compiled again and replaces it, and the replacement is then used from the cache. Each case in a
+// cache of its own: a library path this process has loaded once is not opened again.
+TEST_F(Accelerate, UntrustedLibraryInTheCacheIsReplaced) {
+  const fs::path file = thesis() / "scenarios" / "accelerated_replaced_test.json";
+  const json doc = scenario("fixed_gain_parameter_change.json", "rk4", 0.5);
+  const auto [name, marker, planted] = preparePlant(doc, file, cache_);
+  for (const std::string how : {"another user's", "writable by others", "a symlink", "a second name"}) {
+    if (how == "another user's" && ::geteuid() != 0) continue;  // needs root (as in CI)
+    const fs::path dir = cache_ / how;
+    ::setenv("SUPERBLOCK_CACHE_DIR", dir.c_str(), 1);
+    fs::create_directories(dir / "accelerator");
+    fs::permissions(dir / "accelerator", fs::perms::owner_all);
+    const fs::path lib = dir / "accelerator" / name;
+    if (how == "a symlink") {
+      fs::create_symlink(planted, lib);
+    } else if (how == "a second name") {
+      const fs::path kept = cache_ / "attacker" / "kept.so";
+      fs::copy_file(planted, kept);
+      fs::create_hard_link(kept, lib);
+    } else {
+      fs::copy_file(planted, lib);
+      if (how == "another user's") ASSERT_EQ(::chown(lib.c_str(), 65534, 65534), 0);
+      else fs::permissions(lib, fs::perms::all);
+    }
+    auto ref = load(doc, file), fast = load(doc, file);
+    const AccelerateReport rep = accelerate(*fast);
+    EXPECT_FALSE(fs::exists(marker)) << "the planted library was loaded: " << how;
+    EXPECT_FALSE(rep.cached) << how;
+    EXPECT_EQ(rep.library, lib.string());
+    struct stat st {};
+    ASSERT_EQ(::lstat(lib.c_str(), &st), 0);
+    EXPECT_TRUE(S_ISREG(st.st_mode)) << how;
+    EXPECT_EQ(st.st_uid, ::geteuid()) << how;
+    EXPECT_EQ(st.st_nlink, 1u) << how;
+    EXPECT_EQ(st.st_mode & 0777, 0700u) << how;
+    expectSameRun(simulate(*fast), simulate(*ref));
+    auto again = load(doc, file);
+    EXPECT_TRUE(accelerate(*again).cached) << "the replacement of a library that was " << how;
+  }
+}
+
+// A cache folder that is not private: writable by others (mode 0777, this user's), a symlink (to a
+// private folder), another user's. Given as SUPERBLOCK_CACHE_DIR it is an Error(Accelerator) naming
+// it and what is wrong; as the user's cache folder it is not used: the plan is cached in a private
+// folder of this process, and the report says why. The folder is left as it was, empty.
+TEST_F(Accelerate, CacheFolderThatIsNotPrivateIsRefused) {
+  const fs::path file = thesis() / "shared_test.json";
+  const json doc = {{"format", "superblock/1"}, {"name", "refused"},
+                    {"simulation", {{"t_final", 0.1}, {"step", 0.01}}},
+                    {"blocks", {{{"id", "c"}, {"type", "Constant"}, {"params", {{"value", 2.0}}}},
+                                {{"id", "i"}, {"type", "Integrator"}}}},
+                    {"connections", json::array({json::array({"c.y", "i.u"})})},
+                    {"log", json::array({{{"signal", "i.y"}}})}};
+  const std::string uid = std::to_string(::geteuid());
+  const std::pair<std::string, std::string> cases[] = {
+      {"writable", "can be written by its group or others (mode 0777)"},
+      {"symlink", "is a symbolic link"},
+      {"others", "is owned by uid 65534, not by this user (uid " + uid + ")"}};
+  for (const auto& [how, why] : cases) {
+    if (how == "others" && ::geteuid() != 0) continue;  // needs root (as in CI)
+    for (const bool given : {true, false}) {
+      const fs::path base = cache_ / (how + (given ? "-given" : "-xdg"));
+      const fs::path dir = given ? base / "accelerator" : base / "superblock" / "accelerator";
+      fs::create_directories(dir.parent_path());
+      if (how == "symlink") {
+        fs::create_directories(base / "private");
+        fs::permissions(base / "private", fs::perms::owner_all);
+        fs::create_directory_symlink(base / "private", dir);
+      } else {
+        fs::create_directory(dir);
+        fs::permissions(dir, how == "writable" ? fs::perms::all : fs::perms::owner_all);
+        if (how == "others") ASSERT_EQ(::chown(dir.c_str(), 65534, 65534), 0);
+      }
+      struct stat before {};
+      ASSERT_EQ(::lstat(dir.c_str(), &before), 0);
+      if (given) {
+        ::setenv("SUPERBLOCK_CACHE_DIR", base.c_str(), 1);
+      } else {
+        ::unsetenv("SUPERBLOCK_CACHE_DIR");
+        ::setenv("XDG_CACHE_HOME", base.c_str(), 1);
+      }
+      auto m = load(doc, file);
+      if (given) {
+        try {
+          accelerate(*m);
+          ADD_FAILURE() << "no error for a SUPERBLOCK_CACHE_DIR that is " << how;
+        } catch (const Error& e) {
+          EXPECT_EQ(e.code(), ErrorCode::Accelerator);
+          EXPECT_EQ(e.message(), "cannot use the accelerator cache " + dir.string() + " (SUPERBLOCK_CACHE_DIR): it " +
+                                     why + "; the cache must be a folder of this user that no one else can write");
+          EXPECT_EQ(m->accelerated(), nullptr);
+        }
+      } else {
+        const AccelerateReport rep = accelerate(*m);
+        const fs::path used = fs::path(rep.library).parent_path();
+        EXPECT_EQ(rep.cache_warning,
+                  "not using the accelerator cache " + dir.string() + ": it " + why +
+                      " (the cache must be a folder of this user that no one else can write); "
+                      "the plans of this process are cached in " + used.string() + ", removed at exit");
+        EXPECT_EQ(used.filename().string().rfind("superblock-accelerator-", 0), 0u) << used;
+        struct stat st {};
+        ASSERT_EQ(::lstat(used.c_str(), &st), 0);
+        EXPECT_TRUE(S_ISDIR(st.st_mode));
+        EXPECT_EQ(st.st_uid, ::geteuid());
+        EXPECT_EQ(st.st_mode & 0777, 0700u);
+        EXPECT_TRUE(simulate(*m).complete);
+      }
+      struct stat after {};
+      ASSERT_EQ(::lstat(dir.c_str(), &after), 0);
+      EXPECT_EQ(after.st_mode, before.st_mode) << how;
+      EXPECT_EQ(after.st_uid, before.st_uid) << how;
+      EXPECT_EQ(entries(how == "symlink" ? base / "private" : dir), 0u) << "the folder that is " << how << " was used";
+    }
+  }
+}
+
+// The cache folder and its missing parents are made with mode 0700, whatever the umask; a library
+// compiled into it is this user's alone (0700).
+TEST_F(Accelerate, CacheFoldersAreMadePrivate) {
+  const fs::path given = cache_ / "made" / "here";
+  ::setenv("SUPERBLOCK_CACHE_DIR", given.c_str(), 1);
+  const mode_t umask = ::umask(0);
+  auto m = loadFile(fs::path(SUPERBLOCK_SOURCE_DIR) / "diagrams" / "examples" / "second_order_step.json");
+  const AccelerateReport rep = accelerate(*m);
+  ::umask(umask);
+  EXPECT_TRUE(rep.cache_warning.empty()) << rep.cache_warning;
+  EXPECT_EQ(fs::path(rep.library).parent_path(), given / "accelerator");
+  for (const fs::path& p : {cache_, cache_ / "made", given, given / "accelerator", fs::path(rep.library)}) {
+    struct stat st {};
+    ASSERT_EQ(::lstat(p.c_str(), &st), 0) << p;
+    EXPECT_EQ(st.st_mode & 0777, 0700u) << p;
+  }
 }
 
 }  // namespace

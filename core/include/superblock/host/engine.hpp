@@ -47,18 +47,21 @@ RunResult simulate(Model& model);
 // block that implements GeneratesCode (codegen.hpp) inlined in plan order and calls for the others,
 // compiles it with the C++ compiler ($SUPERBLOCK_CXX, else the one the engine was built with) into
 // a shared library cached under $SUPERBLOCK_CACHE_DIR/accelerator (else
-// $XDG_CACHE_HOME/superblock/accelerator or ~/.cache/superblock/accelerator, or the temporary
-// folder when that cannot be written), loads it, and from
+// $XDG_CACHE_HOME/superblock/accelerator or ~/.cache/superblock/accelerator, or when that is not a
+// private folder of this user, a folder of this process removed at exit), loads it, and from
 // then on simulate() runs it. The signals are the same, bit for bit, as without it. The numbers
 // of the blocks are literals in the code (one library per diagram) or, with inline_numbers off,
 // read from a table (one library per diagram structure, shared by sweep cases). Calls
 // Model::initialize(). Throws Error(Accelerator) when the compiler is missing or fails (naming it
-// and the generated source) or the library cannot be loaded; the model then stays interpreted.
+// and the generated source), the library cannot be loaded, or $SUPERBLOCK_CACHE_DIR/accelerator
+// is not a private folder of this user; the model then stays interpreted.
 struct AccelerateReport {
   int inlined = 0;      // block methods whose statements were inlined
   int called = 0;       // block methods called through their virtual method
   std::string library;  // the compiled plan
   bool cached = false;  // it was already in the cache (no compiler run)
+  // Why the user's cache folder was not used and the plan is cached for this process only, or "".
+  std::string cache_warning;
 };
 struct AccelerateOptions {
   // Numbers (gains, limits) as literals in the code, which the compiler may fold; off, they are
