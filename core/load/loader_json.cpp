@@ -1,5 +1,6 @@
 #include "load/loader_json.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -43,6 +44,45 @@ std::string jsonTypeName(const Json& value) {
   if (value.is_array()) return "an array";
   if (value.is_object()) return "an object";
   return "null";
+}
+
+Location withPointer(Location l, std::string pointer) {
+  l.pointer = std::move(pointer);
+  return l;
+}
+
+void checkKeys(const Json& obj, const std::vector<std::string>& allowed, const Location& where,
+               const std::string& what) {
+  for (const auto& [key, value] : obj.items()) {
+    if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+    std::string list;
+    for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+    throw Error(ErrorCode::UnknownKey, withPointer(where, childPointer(where.pointer, key)),
+                "unknown key '" + key + "'" + (what.empty() ? "" : " in " + what) +
+                    didYouMean(key, allowed) + " (allowed: " + list + ")");
+  }
+}
+
+const std::string& requireString(const Json& obj, const std::string& key, const Location& where,
+                                 const std::string& what) {
+  if (!obj.contains(key))
+    throw Error(ErrorCode::MissingKey, where, what + " needs \"" + key + "\"");
+  const Json& v = obj[key];
+  if (!v.is_string())
+    throw Error(ErrorCode::ParamKind, withPointer(where, childPointer(where.pointer, key)),
+                "\"" + key + "\" must be a string, got " + jsonTypeName(v));
+  return v.get_ref<const std::string&>();
+}
+
+std::string suggestion(const std::string& key, const std::vector<std::string>& declared,
+                       const std::string& noun) {
+  if (declared.empty()) return " (it has no " + noun + ")";
+  std::string s = didYouMean(key, declared);
+  if (!s.empty()) return s;
+  if (declared.size() == 1) return "; did you mean '" + declared.front() + "'?";
+  std::string list;
+  for (const auto& d : declared) list += (list.empty() ? "" : ", ") + d;
+  return " (its " + noun + ": " + list + ")";
 }
 
 namespace {

@@ -1,10 +1,11 @@
-// Reading diagram JSON for the loader: syntax errors with line and column, duplicate keys, and
-// RFC 6901 pointers. Internal to the loader.
+// Reading diagram JSON for the loader: syntax errors with line and column, duplicate keys, RFC 6901
+// pointers, and the checks of an object's keys. Internal to the loader.
 #pragma once
 
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -30,5 +31,22 @@ std::string childPointer(const std::string& pointer, std::size_t index);
 
 // "number", "string", "array", ... for messages.
 std::string jsonTypeName(const Json& value);
+
+// `l` at another pointer of its file.
+Location withPointer(Location l, std::string pointer);
+
+// UnknownKey for the first key of `obj` not in `allowed`, with a did-you-mean and the list;
+// `what` names the object in the message ("" for a diagram).
+void checkKeys(const Json& obj, const std::vector<std::string>& allowed, const Location& where,
+               const std::string& what);
+
+// obj[key], which must be a string; `what` names obj in the message ("a block").
+const std::string& requireString(const Json& obj, const std::string& key, const Location& where,
+                                 const std::string& what);
+
+// did-you-mean over a block type's parameters (or a sub-diagram's variables: `noun`); with no
+// close match, a lone candidate is still the likely intent, and a short list is worth showing.
+std::string suggestion(const std::string& key, const std::vector<std::string>& declared,
+                       const std::string& noun = "parameters");
 
 }  // namespace superblock::detail

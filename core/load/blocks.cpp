@@ -1,0 +1,149 @@
+// Block objects: keys, id, type (looked up in the registry), sample_time, and either the type's
+// parameters (evaluated, defaults filled) or, for a SuperBlock, its sub-diagram.
+#include <algorithm>
+
+#include "load/expression.hpp"
+#include "load/load_internal.hpp"
+#include "superblock/host/registry.hpp"
+
+namespace superblock::detail {
+
+namespace {
+
+// A SuperBlock's sub-diagram, inline or from a file, with its params over the sub-diagram's
+// variables.
+void superBlock(Loading& load, const Json& b, const Json& params, const Source& src, const Env& env, BlockNode& node,
+                Json& resolved) {
+  const Location& where = node.where;
+  node.params = Params(node.type, where, {});
+  if (!b.contains("diagram"))
+    throw Error(ErrorCode::MissingKey, where,
+                "SuperBlock '" + node.id + "' needs \"diagram\": a file name or an inline diagram object");
+  const Json& d = b["diagram"];
+  const Location dwhere = withPointer(where, where.pointer + "/diagram");
+
+  Source sub;
+  Json loaded;  // the sub-diagram file's content
+  const Json* sub_doc = &d;
+  bool pushed = false;
+  if (d.is_object()) {
+    sub = {src.file, src.dir, dwhere.pointer, node.path};
+  } else if (d.is_string()) {
+    const Text t = evalText(d, env, src.dir, dwhere, "\"diagram\" of SuperBlock '" + node.id + "'");
+    std::string file;
+    loaded = readSubDiagram(t, dwhere, node.path, load.chain, file);
+    sub_doc = &loaded;
+    sub = {file, std::filesystem::path(file).parent_path(), "", node.path};
+    pushed = true;
+  } else {
+    throw Error(ErrorCode::ParamKind, dwhere,
+                "\"diagram\" must be a file name or an inline diagram object, got " + jsonTypeName(d));
+  }
+
+  Json resolved_params = Json::object();
+  Json child_resolved;
+  DiagramNode child = loadLevel(
+      load, *sub_doc, sub,
+      [&](const std::vector<VariableDef>& declared) {
+        return superBlockOverrides(declared, params, env, src, node, resolved_params);
+      },
+      false, child_resolved);
+  if (pushed) load.chain.pop_back();
+  resolved["params"] = std::move(resolved_params);
+  resolved["diagram"] = std::move(child_resolved);
+  node.sub = std::make_unique<DiagramNode>(std::move(child));
+}
+
+}  // namespace
+
+BlockNode loadBlock(Loading& load, const Json& b, const std::string& rel, const Source& src, const Env& env,
+                    std::map<std::string, std::string>& ids, Json& resolved) {
+  Location where = src.at(rel);
+  if (!b.is_object())
+    throw Error(ErrorCode::ParamKind, where,
+                "a block must be an object with \"id\" and \"type\", got " + jsonTypeName(b));
+  const std::string& id = requireString(b, "id", where, "a block");
+  if (!isIdentifier(id, /*allow_dash=*/true))
+    throw Error(ErrorCode::ParamValue, src.at(rel + "/id"), "block id '" + id + "' must match [A-Za-z_][A-Za-z0-9_-]*");
+  if (auto [it, fresh] = ids.emplace(id, src.prefix + rel); !fresh)
+    throw Error(ErrorCode::ParamValue, src.at(rel + "/id"),
+                "duplicate block id '" + id + "' (first defined at " + it->second + ")");
+
+  BlockNode node;
+  node.id = id;
+  node.path = src.block_path.empty() ? id : src.block_path + "/" + id;
+  where.block_path = node.path;
+  node.where = where;
+  const auto loc = [&](const std::string& sub) { return withPointer(where, where.pointer + sub); };
+
+  checkKeys(b, {"id", "type", "params", "sample_time", "diagram", "doc"}, where, "block '" + id + "'");
+  node.type = requireString(b, "type", where, "block '" + id + "'");
+  const BlockTypeInfo& info = load.registry.get(node.type, loc("/type"));
+  if (b.contains("doc") && !b["doc"].is_string())
+    throw Error(ErrorCode::ParamKind, loc("/doc"), "\"doc\" must be a string");
+
+  const Json empty = Json::object();
+  const Json& params = b.contains("params") ? b["params"] : empty;
+  if (!params.is_object())
+    throw Error(ErrorCode::ParamKind, loc("/params"),
+                "\"params\" must be an object of name: value, got " + jsonTypeName(params));
+
+  resolved = Json::object();
+  resolved["id"] = id;
+  resolved["type"] = node.type;
+  if (b.contains("doc")) resolved["doc"] = b["doc"];
+
+  // sample_time: on the block, or among its params.
+  if (b.contains("sample_time") && params.contains("sample_time"))
+    throw Error(ErrorCode::SampleTime, loc("/params/sample_time"),
+                "sample_time is given both on the block and in its params; give it once");
+  if (b.contains("sample_time") || params.contains("sample_time")) {
+    const bool on_block = b.contains("sample_time");
+    node.sample_time_where = loc(on_block ? "/sample_time" : "/params/sample_time");
+    node.sample_time =
+        evalSampleTime(on_block ? b["sample_time"] : params["sample_time"], env, node.sample_time_where);
+    resolved["sample_time"] = sampleTimeJson(*node.sample_time);
+  }
+
+  if (node.type == kSuperBlock) {
+    superBlock(load, b, params, src, env, node, resolved);
+    return node;
+  }
+  if (b.contains("diagram"))
+    throw Error(ErrorCode::UnknownKey, loc("/diagram"),
+                "\"diagram\" is only allowed on SuperBlock blocks, not on " + node.type);
+
+  std::vector<std::string> declared;
+  for (const auto& spec : info.params) declared.push_back(spec.name);
+  for (const auto& [key, value] : params.items()) {
+    if (key == "sample_time" || std::find(declared.begin(), declared.end(), key) != declared.end()) continue;
+    throw Error(ErrorCode::UnknownKey, loc(childPointer("/params", key)),
+                "unknown parameter '" + key + "' of " + node.type + suggestion(key, declared));
+  }
+  std::map<std::string, ParamValue> values;
+  Json resolved_params = Json::object();
+  for (const auto& spec : info.params) {
+    ParamValue v;
+    if (params.contains(spec.name)) {
+      v = evalParam(spec, node.type, params[spec.name], env, src.dir, loc(childPointer("/params", spec.name)), true);
+    } else if (spec.default_value.is_null()) {
+      throw Error(ErrorCode::MissingKey, loc(b.contains("params") ? "/params" : ""),
+                  "missing required parameter '" + spec.name + "' of " + node.type + " (" + toString(spec.kind) +
+                      (spec.doc.empty() ? "" : ": " + spec.doc) + ")");
+    } else {
+      try {
+        v = evalParam(spec, node.type, Json(spec.default_value), env, src.dir, loc("/params"), false);
+      } catch (const Error& e) {
+        throw Error(e.code(), e.where(),
+                    e.message() + " (in the default value that block type " + node.type + " declares)");
+      }
+    }
+    resolved_params[spec.name] = paramJson(v);
+    values.emplace(spec.name, std::move(v));
+  }
+  resolved["params"] = std::move(resolved_params);
+  node.params = Params(node.type, where, std::move(values));
+  return node;
+}
+
+}  // namespace superblock::detail
