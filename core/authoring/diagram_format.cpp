@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "load/loader_json.hpp"
+#include "load/simulation.hpp"
 #include "superblock/sdk/error.hpp"
 
 namespace superblock {
@@ -26,8 +27,6 @@ const std::vector<std::string> kDiagramKeys = {"$schema", "format", "name", "des
                                                "connections", "log"};
 const std::vector<std::string> kBlockKeys = {"id", "type", "sample_time", "params", "diagram", "doc"};
 const std::vector<std::string> kVariableKeys = {"value", "expr", "unit", "doc"};
-const std::vector<std::string> kSimulationKeys = {"t_final", "solver", "step", "rtol", "atol",
-                                                  "seed", "log_interval"};
 const std::vector<std::string> kLogKeys = {"signal", "name", "group"};
 
 // `obj` with the known keys first, in their order, then the others alphabetically.
@@ -60,7 +59,7 @@ Json canonicalDiagram(const Json& doc) {
     for (auto& [name, v] : out["variables"].items())
       if (v.is_object()) v = ordered(v, kVariableKeys);
   if (out.contains("simulation") && out["simulation"].is_object())
-    out["simulation"] = ordered(out["simulation"], kSimulationKeys);
+    out["simulation"] = ordered(out["simulation"], detail::simulationKeyNames());
   if (out.contains("blocks") && out["blocks"].is_array())
     for (auto& b : out["blocks"]) b = canonicalBlock(b);
   if (out.contains("log") && out["log"].is_array())

@@ -1,10 +1,12 @@
 // diagramSchema(): the superblock/1 format as JSON Schema draft 2020-12. It mirrors the loader's
-// structural checks (diagram_loader.cpp, loader_variables.cpp); what only evaluation can tell
-// (expressions, widths, loops, files) is left to `superblock check`.
+// structural checks (diagram_loader.cpp, loader_variables.cpp) and is generated from the table of
+// simulation keys (load/simulation.hpp); what only evaluation can tell (expressions, widths, loops,
+// files) is left to `superblock check`.
 #include "superblock/host/schema.hpp"
 
 #include <string>
 
+#include "load/simulation.hpp"
 #include "superblock/host/engine.hpp"
 
 namespace superblock {
@@ -29,6 +31,31 @@ const char* kindDef(ParamKind kind) {
     case ParamKind::Path: return "string";
   }
   return "scalar";
+}
+
+// From the table of simulation keys. A string key may also name a string variable; the rules that
+// involve other keys (multiples of step) are left to the loader.
+Json simulationSchema() {
+  Json props = Json::object();
+  for (const auto& k : detail::simulationKeys()) {
+    Json s = {{"description", k.doc},
+              {"default", std::visit([](const auto& v) { return Json(v); }, k.default_value)}};
+    if (k.isNumber()) {
+      s["$ref"] = "#/$defs/scalar";
+      s[k.exclusive ? "exclusiveMinimum" : "minimum"] = k.minimum;
+      if (k.isInteger()) {
+        s["multipleOf"] = 1;
+        s["maximum"] = detail::kMaxSimulationInteger;
+      }
+    } else {
+      s["anyOf"] = {{{"enum", k.choices}}, {{"type", "string"}, {"pattern", kIdentifier}}};
+    }
+    props[k.name] = std::move(s);
+  }
+  return {{"type", "object"},
+          {"description", "settings of the top diagram (ignored in sub-diagrams)"},
+          {"properties", std::move(props)},
+          {"additionalProperties", false}};
 }
 
 // Values that need no registry.
@@ -68,23 +95,7 @@ void coreDefs(Json& defs) {
   defs["variables"] = {{"type", "object"},
                        {"propertyNames", {{"pattern", kIdentifier}}},
                        {"additionalProperties", defRef("variable")}};
-  defs["simulation"] = {
-      {"type", "object"},
-      {"description", "settings of the top diagram (ignored in sub-diagrams)"},
-      {"properties",
-       {{"t_final", {{"$ref", "#/$defs/scalar"}, {"exclusiveMinimum", 0}, {"description", "end time, s"}, {"default", 10}}},
-        {"solver", {{"description", "rk4 and euler fixed-step, dopri5 variable-step"},
-                    {"default", "rk4"},
-                    {"anyOf", {{{"enum", {"rk4", "euler", "dopri5"}}},
-                               {{"type", "string"}, {"pattern", kIdentifier}}}}}},
-        {"step", {{"$ref", "#/$defs/scalar"}, {"exclusiveMinimum", 0}, {"description", "base step h, s"}, {"default", 0.001}}},
-        {"rtol", {{"$ref", "#/$defs/scalar"}, {"exclusiveMinimum", 0}, {"description", "dopri5 relative tolerance"}, {"default", 1e-6}}},
-        {"atol", {{"$ref", "#/$defs/scalar"}, {"exclusiveMinimum", 0}, {"description", "dopri5 absolute tolerance"}, {"default", 1e-9}}},
-        {"seed", {{"$ref", "#/$defs/scalar"}, {"minimum", 0}, {"description", "run seed (integer >= 0)"}, {"default", 1}}},
-        {"log_interval", {{"$ref", "#/$defs/scalar"}, {"minimum", 0},
-                          {"description", "0: log every base step, else a multiple of step, s"},
-                          {"default", 0}}}}},
-      {"additionalProperties", false}};
+  defs["simulation"] = simulationSchema();
   const Json endpoint = {{"type", "string"}, {"pattern", "^[^.]+\\.[^.]+$"},
                          {"description", "\"block.port\""}};
   defs["connection"] = {{"description", "[\"from_block.output\", \"to_block.input\"]"},

@@ -3,10 +3,11 @@
 // Discrete -> the base step, Source and Continuous -> continuous, Constant -> constant, Inherited
 // -> from its inputs (all constant -> constant; one discrete rate besides constants -> that rate;
 // anything else -> continuous; no inputs -> constant). Discrete periods and offsets must be integer
-// multiples of the base step.
+// multiples of the base step (the grid of load/simulation.hpp).
 #include <cmath>
 
 #include "compile/compile_internal.hpp"
+#include "load/simulation.hpp"
 
 namespace superblock {
 
@@ -105,11 +106,10 @@ void Compiler::resolveSampleTimes() {
         if (!std::isfinite(v) || (period ? v <= 0.0 : v < 0.0))
           throw Error(ErrorCode::SampleTime, st ? st_where : n.where,
                       name + (period ? " must be positive" : " must be >= 0"));
-        const double k = std::round(v / h);
-        if ((period && k < 1.0) || std::abs(v - k * h) > 1e-9 * std::max(v, h))
-          throw Error(ErrorCode::SampleTime, st ? st_where : n.where,
-                      name + " is not an integer multiple of the base step " + num(h));
-        return static_cast<std::int64_t>(k);
+        const std::optional<double> k = detail::stepsOf(v, h);
+        if (!k || (period && *k < 1.0))
+          throw Error(ErrorCode::SampleTime, st ? st_where : n.where, detail::notOnStepGrid(name, h, false));
+        return static_cast<std::int64_t>(*k);
       };
       period_ticks_[f] = ticks(r.period, "", true);
       offset_ticks_[f] = ticks(r.offset, "offset ", false);

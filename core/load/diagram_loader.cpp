@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "load/load_internal.hpp"
+#include "load/simulation.hpp"
 #include "superblock/host/diagram.hpp"
 
 namespace superblock {
@@ -56,7 +57,8 @@ DiagramNode loadLevel(Loading& load, const Json& doc, const Source& src, const O
   resolved["variables"] = std::move(vars);
 
   if (top) {
-    node.simulation = loadSimulation(doc, src, env, load.options);
+    node.simulation = readSimulation(doc.contains("simulation") ? &doc["simulation"] : nullptr, src.at("/simulation"),
+                                     env, src.dir, load.options);
     resolved["simulation"] = simulationJson(*node.simulation);
   }
 

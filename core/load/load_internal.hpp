@@ -1,6 +1,7 @@
 // The steps of loadDiagram(), one file each: files.cpp (diagram files, sub-diagram files and the
 // include chain, "extends"), overrides.cpp (what overrides a diagram's variables), blocks.cpp (block
-// objects), simulation.cpp (the "simulation" section), wiring.cpp (connections and logs).
+// objects), simulation.cpp (the "simulation" section, simulation.hpp), wiring.cpp (connections and
+// logs).
 // diagram_loader.cpp walks a diagram object and calls them. Internal to the loader.
 #pragma once
 
@@ -95,11 +96,6 @@ std::vector<VariableDef> superBlockOverrides(const std::vector<VariableDef>& dec
 // each one's definition.
 BlockNode loadBlock(Loading& load, const Json& b, const std::string& rel, const Source& src, const Env& env,
                     std::map<std::string, std::string>& ids, Json& resolved);
-
-// simulation.cpp: the top diagram's "simulation" section with the command line's overrides, and
-// its resolved JSON.
-SimulationSpec loadSimulation(const Json& doc, const Source& src, const Env& env, const LoadOptions& options);
-Json simulationJson(const SimulationSpec& s);
 
 // wiring.cpp: "connections" and "log" into `node`; each returns its resolved JSON.
 Json loadConnections(const Json& doc, const Source& src, DiagramNode& node);

@@ -1,84 +1,195 @@
-// The top diagram's "simulation" section.
+// The "simulation" section: its table of keys, and every check of it.
+#include "load/simulation.hpp"
+
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
-#include "load/load_internal.hpp"
+namespace superblock {
 
-namespace superblock::detail {
+namespace detail {
 
-SimulationSpec loadSimulation(const Json& doc, const Source& src, const Env& env, const LoadOptions& options) {
+namespace {
+
+// More base steps than a run could take; a guard against t_final / step overflowing the counters.
+constexpr double kMaxSteps = 1e12;
+
+struct Rule {
+  double minimum = 0.0;
+  bool exclusive = false;
+  bool on_step_grid = false;
+  ErrorCode code = ErrorCode::ParamValue;
+};
+Rule above(double minimum, ErrorCode code = ErrorCode::ParamValue) { return {minimum, true, false, code}; }
+Rule atLeast(double minimum, ErrorCode code = ErrorCode::ParamValue) { return {minimum, false, false, code}; }
+Rule onStepGrid(Rule r) {
+  r.on_step_grid = true;
+  return r;
+}
+
+template <class T>
+SimulationKey number(std::string name, T SimulationSpec::*field, std::type_identity_t<T> default_value, Rule rule,
+                     std::string doc) {
+  return {std::move(name), field, default_value, rule.minimum, rule.exclusive, rule.on_step_grid, {}, rule.code,
+          std::move(doc)};
+}
+
+SimulationKey choice(std::string name, std::string SimulationSpec::*field, std::string default_value,
+                     std::vector<std::string> choices, std::string doc) {
+  return {std::move(name), field, std::move(default_value), 0.0, false, false, std::move(choices),
+          ErrorCode::ParamValue, std::move(doc)};
+}
+
+std::string what(const SimulationKey& k) { return "simulation." + k.name; }
+
+Location keyWhere(const Location& section, const std::string& name) {
+  return section.pointer.empty() ? section : withPointer(section, section.pointer + "/" + name);
+}
+
+double numberOf(const SimulationValue& v) {
+  return std::holds_alternative<double>(v) ? std::get<double>(v) : static_cast<double>(std::get<std::uint64_t>(v));
+}
+
+// Numbers. `as_written`: also whole for an integer key, and exactly representable.
+void checkNumber(const SimulationKey& k, double x, const Location& where, bool as_written) {
+  bool ok = std::isfinite(x) && (k.exclusive ? x > k.minimum : x >= k.minimum);
+  if (k.isInteger() && as_written) ok = ok && x == std::floor(x) && x <= kMaxSimulationInteger;
+  if (ok) return;
+  std::string rule = (k.exclusive ? "> " : ">= ") + formatNumber(k.minimum);
+  if (k.isInteger()) rule = "an integer " + rule + " and <= " + formatNumber(kMaxSimulationInteger);
+  throw Error(k.code, where, what(k) + " must be " + rule + ", got " + formatNumber(x) + " (" + k.doc + ")");
+}
+
+void checkChoice(const SimulationKey& k, const std::string& s, const Location& where) {
+  if (std::find(k.choices.begin(), k.choices.end(), s) != k.choices.end()) return;
+  std::string list;
+  for (std::size_t i = 0; i < k.choices.size(); ++i)
+    list += (i == 0 ? "" : i + 1 == k.choices.size() ? " or " : ", ") + k.choices[i];
+  throw Error(k.code, where, "unknown " + k.name + " '" + s + "'" + didYouMean(s, k.choices) + "; expected " + list);
+}
+
+const SimulationKey& keyNamed(const std::string& name) {
+  const auto& keys = simulationKeys();
+  return *std::find_if(keys.begin(), keys.end(), [&](const SimulationKey& k) { return k.name == name; });
+}
+
+}  // namespace
+
+const std::vector<SimulationKey>& simulationKeys() {
+  static const std::vector<SimulationKey> keys = {
+      number("t_final", &SimulationSpec::t_final, 10.0, onStepGrid(above(0.0)), "end time, s; a multiple of step"),
+      choice("solver", &SimulationSpec::solver, "rk4", {"rk4", "euler", "dopri5"},
+             "rk4 and euler fixed-step, dopri5 variable-step"),
+      number("step", &SimulationSpec::step, 0.001, above(0.0, ErrorCode::SampleTime),
+             "base step h, s; the grid of all sample hits"),
+      number("rtol", &SimulationSpec::rtol, 1e-6, above(0.0), "dopri5 relative tolerance"),
+      number("atol", &SimulationSpec::atol, 1e-9, above(0.0), "dopri5 absolute tolerance"),
+      number("seed", &SimulationSpec::seed, 1, atLeast(0.0),
+             "run seed; each random block's stream is derived from it and the block's path"),
+      number("log_interval", &SimulationSpec::log_interval, 0.0, onStepGrid(atLeast(0.0, ErrorCode::SampleTime)),
+             "0: log every base step, else a multiple of step, s"),
+  };
+  return keys;
+}
+
+std::vector<std::string> simulationKeyNames() {
+  std::vector<std::string> names;
+  for (const auto& k : simulationKeys()) names.push_back(k.name);
+  return names;
+}
+
+SimulationSpec readSimulation(const Json* section, const Location& where, const Env& env,
+                              const std::filesystem::path& dir, const LoadOptions& options) {
   SimulationSpec spec;
-  spec.where = src.at("/simulation");
-  Location log_where = spec.where;
-  if (doc.contains("simulation")) {
-    const Json& s = doc["simulation"];
-    if (!s.is_object())
-      throw Error(ErrorCode::ParamKind, spec.where, "\"simulation\" must be an object, got " + jsonTypeName(s));
-    static const std::vector<std::string> solvers = {"rk4", "euler", "dopri5"};
-    checkKeys(s, {"t_final", "solver", "step", "rtol", "atol", "seed", "log_interval"}, spec.where, "\"simulation\"");
-    for (const auto& [key, value] : s.items()) {
-      const Location w = src.at("/simulation/" + key);
-      const std::string what = "simulation." + key;
-      if (key == "solver") {
-        const std::string solver = evalText(value, env, src.dir, w, what).text;
-        if (std::find(solvers.begin(), solvers.end(), solver) == solvers.end())
-          throw Error(ErrorCode::ParamValue, w,
-                      "unknown solver '" + solver + "'" + didYouMean(solver, solvers) +
-                          "; expected rk4, euler or dopri5");
-        spec.solver = solver;
+  spec.where = where;
+  if (section) {
+    if (!section->is_object())
+      throw Error(ErrorCode::ParamKind, where, "\"simulation\" must be an object, got " + jsonTypeName(*section));
+    checkKeys(*section, simulationKeyNames(), where, "\"simulation\"");
+    for (const auto& [name, value] : section->items()) {
+      const SimulationKey& k = keyNamed(name);
+      const Location w = keyWhere(where, name);
+      if (const auto* text_field = std::get_if<std::string SimulationSpec::*>(&k.field)) {
+        const std::string text = evalText(value, env, dir, w, what(k)).text;
+        checkChoice(k, text, w);
+        spec.*(*text_field) = text;
         continue;
       }
-      const double x = evalScalar(value, env, w, what);
-      const auto positive = [&](ErrorCode code) {
-        if (!(x > 0.0)) throw Error(code, w, what + " must be > 0, got " + formatNumber(x));
-        return x;
-      };
-      if (key == "t_final") spec.t_final = positive(ErrorCode::ParamValue);
-      if (key == "step") spec.step = positive(ErrorCode::SampleTime);
-      if (key == "rtol") spec.rtol = positive(ErrorCode::ParamValue);
-      if (key == "atol") spec.atol = positive(ErrorCode::ParamValue);
-      if (key == "seed") {
-        if (x < 0.0 || x != std::floor(x) || x > 9.0e15)
-          throw Error(ErrorCode::ParamValue, w, "simulation.seed must be an integer >= 0, got " + value.dump());
-        spec.seed = static_cast<std::uint64_t>(x);
-      }
-      if (key == "log_interval") {
-        if (x < 0.0)
-          throw Error(ErrorCode::SampleTime, w,
-                      "simulation.log_interval must be 0 (every step) or a positive multiple of simulation.step, got " +
-                          formatNumber(x));
-        spec.log_interval = x;
-        log_where = w;
-      }
+      const double x = evalScalar(value, env, w, what(k));
+      checkNumber(k, x, w, true);
+      if (const auto* real_field = std::get_if<double SimulationSpec::*>(&k.field))
+        spec.*(*real_field) = x;
+      else
+        spec.*std::get<std::uint64_t SimulationSpec::*>(k.field) = static_cast<std::uint64_t>(x);
     }
   }
   if (options.t_final) {
-    if (!(*options.t_final > 0.0) || !std::isfinite(*options.t_final))
-      throw Error(ErrorCode::Usage, spec.where,
-                  "--t-final must be a finite time > 0, got " + formatNumber(*options.t_final));
+    try {
+      checkNumber(keyNamed("t_final"), *options.t_final, where, true);
+    } catch (const Error& e) {
+      throw Error(ErrorCode::Usage, where, "--t-final: " + e.message());
+    }
     spec.t_final = *options.t_final;
   }
   if (options.seed) spec.seed = *options.seed;
-  if (spec.log_interval > 0.0) {
-    const double k = spec.log_interval / spec.step;
-    if (std::round(k) < 1.0 || std::abs(k - std::round(k)) > 1e-9 * std::max(1.0, k))
-      throw Error(ErrorCode::SampleTime, log_where,
-                  "simulation.log_interval " + formatNumber(spec.log_interval) +
-                      " is not a positive integer multiple of simulation.step " + formatNumber(spec.step));
-  }
+  checkSimulation(spec, where);
   return spec;
 }
 
-Json simulationJson(const SimulationSpec& s) {
+void checkSimulation(const SimulationSpec& spec, const Location& where) {
+  for (const auto& k : simulationKeys()) {
+    const SimulationValue v = simulationValue(spec, k);
+    if (const auto* text = std::get_if<std::string>(&v))
+      checkChoice(k, *text, keyWhere(where, k.name));
+    else
+      checkNumber(k, numberOf(v), keyWhere(where, k.name), false);
+  }
+  for (const auto& k : simulationKeys()) {
+    const double x = k.on_step_grid ? numberOf(simulationValue(spec, k)) : 0.0;
+    if (!(x > 0.0)) continue;
+    const std::optional<double> n = stepsOf(x, spec.step);
+    if (!n || *n < 1.0)
+      throw Error(ErrorCode::SampleTime, keyWhere(where, k.name),
+                  notOnStepGrid(what(k) + " " + formatNumber(x), spec.step, true));
+    if (*n > kMaxSteps)
+      throw Error(ErrorCode::ParamValue, keyWhere(where, k.name),
+                  what(k) + " / simulation.step is too large (" + formatNumber(*n) + " steps, at most " +
+                      formatNumber(kMaxSteps) + ")");
+  }
+}
+
+std::optional<double> stepsOf(double x, double h) {
+  const double n = std::round(x / h);
+  if (!std::isfinite(n) || std::abs(x - n * h) > 1e-9 * std::max(std::abs(x), h)) return std::nullopt;
+  return n;
+}
+
+std::string notOnStepGrid(const std::string& subject, double h, bool positive) {
+  return subject + " is not " + (positive ? "a positive" : "an") + " integer multiple of the base step " +
+         formatNumber(h);
+}
+
+SimulationValue simulationValue(const SimulationSpec& spec, const SimulationKey& key) {
+  return std::visit([&](auto field) { return SimulationValue(spec.*field); }, key.field);
+}
+
+Json simulationJson(const SimulationSpec& spec) {
   Json j = Json::object();
-  j["t_final"] = s.t_final;
-  j["solver"] = s.solver;
-  j["step"] = s.step;
-  j["rtol"] = s.rtol;
-  j["atol"] = s.atol;
-  j["seed"] = s.seed;
-  j["log_interval"] = s.log_interval;
+  for (const auto& k : simulationKeys())
+    j[k.name] = std::visit([](const auto& v) { return Json(v); }, simulationValue(spec, k));
   return j;
 }
 
-}  // namespace superblock::detail
+}  // namespace detail
+
+SimulationSpec::SimulationSpec() {
+  for (const auto& k : detail::simulationKeys())
+    std::visit(
+        [&](auto field) {
+          using T = std::remove_reference_t<decltype(this->*field)>;
+          this->*field = std::get<T>(k.default_value);
+        },
+        k.field);
+}
+
+}  // namespace superblock

@@ -3,7 +3,8 @@ superblock_add_test(test_authoring
   SOURCES test_schema.cpp test_fmt.cpp test_draw.cpp test_blocks_markdown.cpp test_near_miss.cpp
           authoring_fixture.cpp ${PROJECT_SOURCE_DIR}/tests/cli/cli_helpers.cpp
   PLUGINS superblock superblock_std superblock_aero superblock_adaptive)
-target_include_directories(test_authoring PRIVATE "${PROJECT_SOURCE_DIR}/tests/cli")
+# The tests/cli helpers; core/ for the host-internal table of simulation keys (load/simulation.hpp).
+target_include_directories(test_authoring PRIVATE "${PROJECT_SOURCE_DIR}/tests/cli" "${PROJECT_SOURCE_DIR}/core")
 
 # The shipped diagrams validate against the shipped schema and the invalid corpus does not, with
 # a maintained validator (Debian's python3-jsonschema, Draft202012Validator).

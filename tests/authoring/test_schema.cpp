@@ -6,6 +6,7 @@
 
 #include "authoring_fixture.hpp"
 #include "cli_helpers.hpp"
+#include "load/simulation.hpp"
 #include "superblock/host/schema.hpp"
 
 using namespace authoring_test;
@@ -85,4 +86,27 @@ TEST(Schema, LoaderIgnoresTheSchemaKey) {
   const auto out = sbtest::superblock(std::string("check ") + SUPERBLOCK_SOURCE_DIR +
                                       "/diagrams/examples/second_order_step.json");
   EXPECT_EQ(out.exit_code, 0) << out.output;
+}
+
+TEST(Schema, SimulationIsGeneratedFromTheTableOfKeys) {
+  const json sim = superblock::diagramSchema(registry())["$defs"]["simulation"];
+  EXPECT_EQ(sim["additionalProperties"], false);
+  std::set<std::string> names, keys;
+  for (const auto& [name, s] : sim["properties"].items()) names.insert(name);
+  for (const auto& k : superblock::detail::simulationKeys()) {
+    keys.insert(k.name);
+    const json& s = sim["properties"][k.name];
+    EXPECT_EQ(s["description"], k.doc) << k.name;
+    EXPECT_EQ(s["default"], std::visit([](const auto& v) { return json(v); }, k.default_value)) << k.name;
+  }
+  EXPECT_EQ(names, keys);
+  const json& p = sim["properties"];
+  EXPECT_EQ(p["step"]["exclusiveMinimum"], 0.0);
+  EXPECT_EQ(p["step"]["default"], 0.001);
+  EXPECT_EQ(p["log_interval"]["minimum"], 0.0);
+  EXPECT_FALSE(p["log_interval"].contains("exclusiveMinimum"));
+  EXPECT_EQ(p["seed"]["multipleOf"], 1);
+  EXPECT_EQ(p["seed"]["maximum"], 9e15);
+  EXPECT_EQ(p["solver"]["anyOf"][0]["enum"], json({"rk4", "euler", "dopri5"}));
+  EXPECT_EQ(p["solver"]["default"], "rk4");
 }

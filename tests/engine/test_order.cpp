@@ -161,7 +161,7 @@ TEST(Aliases, ThreeLevelsBindStraightToTheProducer) {
       .connect("l1.out", "sink.u")
       .log("l1.out", "top")
       .log("l1.l2.l3.g.y", "path")
-      .simulation(0.0, 0.1);
+      .simulation(0.1, 0.1);  // t_final > 0: one step
   DiagramNode d = b.build();
   auto m = compile(d, testRegistry());
 

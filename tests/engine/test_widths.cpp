@@ -32,7 +32,7 @@ TEST(Widths, ForwardThroughChain) {
       .connect("g1.y", "g2.u")
       .connect("g2.y", "out.u")
       .log("g2.y", "v")
-      .simulation(0.0, 0.1);
+      .simulation(0.1, 0.1);  // t_final > 0: one step
   DiagramNode d = b.build();
   auto m = compile(d, testRegistry());
   EXPECT_EQ(m->signal(m->findSignal("g2.y")).width, 3);

@@ -31,14 +31,17 @@ struct Variable {
 };
 using Scope = std::map<std::string, Variable>;
 
+// The top diagram's "simulation" section. Its keys, defaults and rules are declared once, in
+// core/load/simulation.cpp; the default-constructed spec has every key at its default.
 struct SimulationSpec {
-  double t_final = 10.0;
-  std::string solver = "rk4";   // rk4 | euler | dopri5
-  double step = 0.001;          // base step (s); fixed-step size, and the grid of sample hits
-  double rtol = 1e-6;           // dopri5
-  double atol = 1e-9;           // dopri5
-  std::uint64_t seed = 1;
-  double log_interval = 0.0;    // 0: every base step
+  SimulationSpec();
+  double t_final;
+  std::string solver;   // rk4 | euler | dopri5
+  double step;          // base step (s); fixed-step size, and the grid of sample hits
+  double rtol;          // dopri5
+  double atol;          // dopri5
+  std::uint64_t seed;
+  double log_interval;  // 0: every base step
   Location where;
 };
 
