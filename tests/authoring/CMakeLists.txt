@@ -1,6 +1,6 @@
 # Authoring tools (issue 8): schema, fmt, draw, blocks --markdown, near-miss suggestions.
 superblock_add_test(test_authoring
-  SOURCES test_schema.cpp test_fmt.cpp test_draw.cpp test_blocks_markdown.cpp test_near_miss.cpp
+  SOURCES test_schema.cpp test_fmt.cpp test_draw.cpp test_blocks_markdown.cpp test_near_miss.cpp test_format_doc.cpp
           authoring_fixture.cpp ${PROJECT_SOURCE_DIR}/tests/cli/cli_helpers.cpp
   PLUGINS superblock superblock_std superblock_aero superblock_adaptive)
 # The tests/cli helpers; core/ for the host-internal table of simulation keys (load/simulation.hpp).
