@@ -1,7 +1,7 @@
 // diagramSchema(): the superblock/1 format as JSON Schema draft 2020-12. It mirrors the loader's
-// structural checks (diagram_loader.cpp, loader_variables.cpp) and is generated from the table of
-// simulation keys (load/simulation.hpp); what only evaluation can tell (expressions, widths, loops,
-// files) is left to `superblock check`.
+// structural checks (core/load/) and is generated from the table of simulation keys
+// (load/simulation.hpp); what only evaluation can tell (expressions, widths, loops, files) is left
+// to `superblock check`.
 #include "superblock/host/schema.hpp"
 
 #include <string>
