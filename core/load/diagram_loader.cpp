@@ -10,6 +10,7 @@
 #include "load/loader_json.hpp"
 #include "load/loader_values.hpp"
 #include "load/loader_variables.hpp"
+#include "load/units.hpp"
 #include "superblock/host/diagram.hpp"
 #include "superblock/host/registry.hpp"
 
@@ -284,7 +285,7 @@ class Loader {
     for (auto& o : overrides(defs)) {
       auto it = std::find_if(defs.begin(), defs.end(),
                              [&](const VariableDef& d) { return d.name == o.name; });
-      *it = std::move(o);
+      detail::applyOverride(*it, std::move(o), src.file);
     }
     Env env = detail::evaluateVariables(defs);
     Json vars = Json::object();
@@ -349,6 +350,8 @@ class Loader {
           continue;
         }
         const double x = detail::evalScalar(value, env, w, what);
+        if (key == "t_final" || key == "step" || key == "log_interval")
+          units::checkBareName(value, env.vars, "s", what, w);
         const auto positive = [&](ErrorCode code) {
           if (!(x > 0.0))
             throw Error(code, w, what + " must be > 0, got " + detail::formatNumber(x));
@@ -451,8 +454,9 @@ class Loader {
     if (b.contains("sample_time") || params.contains("sample_time")) {
       const bool on_block = b.contains("sample_time");
       node.sample_time_where = loc(on_block ? "/sample_time" : "/params/sample_time");
-      node.sample_time = detail::evalSampleTime(on_block ? b["sample_time"] : params["sample_time"],
-                                                env, node.sample_time_where);
+      const Json& st = on_block ? b["sample_time"] : params["sample_time"];
+      node.sample_time = detail::evalSampleTime(st, env, node.sample_time_where);
+      units::checkBareName(st, env.vars, "s", "sample_time", node.sample_time_where);
       resolved["sample_time"] = detail::sampleTimeJson(*node.sample_time);
     }
 
@@ -477,8 +481,9 @@ class Loader {
     for (const auto& spec : info.params) {
       ParamValue v;
       if (params.contains(spec.name)) {
-        v = detail::evalParam(spec, node.type, params[spec.name], env, src.dir,
-                              loc(childPointer("/params", spec.name)), true);
+        const Location w = loc(childPointer("/params", spec.name));
+        v = detail::evalParam(spec, node.type, params[spec.name], env, src.dir, w, true);
+        units::checkBareName(params[spec.name], env.vars, spec.unit, "'" + spec.name + "' of " + node.type, w);
       } else if (spec.default_value.is_null()) {
         throw Error(ErrorCode::MissingKey, loc(b.contains("params") ? "/params" : ""),
                     "missing required parameter '" + spec.name + "' of " + node.type + " (" +
@@ -591,6 +596,7 @@ class Loader {
           v.number = n.m;
           def.ready_flat = n.shape == detail::Numeric::Shape::Flat;
         }
+        units::checkBareName(value, env.vars, it->unit, "'" + key + "' of SuperBlock '" + node.id + "'", w);
         resolved_params[key] = detail::variableJson(v, def.ready_flat);
         def.ready = std::move(v);
         out.push_back(std::move(def));

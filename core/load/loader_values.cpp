@@ -298,8 +298,12 @@ Json paramJson(const ParamValue& v) {
 }
 
 Json variableJson(const Variable& v, bool flat) {
-  if (v.is_string) return v.text;
-  return matrixJson(v.number, flat);
+  Json value = v.is_string ? Json(v.text) : matrixJson(v.number, flat);
+  if (v.unit.empty()) return value;
+  Json j = Json::object();  // the declaration's own form, so that a resolved diagram loads again
+  j["value"] = std::move(value);
+  j["unit"] = v.unit;
+  return j;
 }
 
 Json sampleTimeJson(const SampleTime& st) {

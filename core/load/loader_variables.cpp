@@ -3,6 +3,7 @@
 #include <set>
 
 #include "load/expression.hpp"
+#include "load/units.hpp"
 
 namespace superblock::detail {
 
@@ -65,6 +66,11 @@ std::vector<VariableDef> parseVariables(const Json& section, const Location& bas
           throw Error(ErrorCode::ParamKind, at(base, childPointer(ptr, k)),
                       "\"" + k + "\" of variable '" + name + "' must be a string");
       }
+      if (raw.contains("unit")) {
+        def.unit = raw["unit"].get<std::string>();
+        def.unit_where = at(base, childPointer(ptr, "unit"));
+        units::parse(def.unit, def.unit_where, "variable '" + name + "'");
+      }
       const bool has_value = raw.contains("value"), has_expr = raw.contains("expr");
       if (has_value == has_expr)
         throw Error(has_value ? ErrorCode::ParamValue : ErrorCode::MissingKey, def.where,
@@ -96,6 +102,15 @@ std::vector<VariableDef> parseVariables(const Json& section, const Location& bas
     defs.push_back(std::move(def));
   }
   return defs;
+}
+
+void applyOverride(VariableDef& declared, VariableDef o, const std::string& file) {
+  if (!declared.unit.empty()) {
+    units::check(o.unit, o.source, declared.unit, "variable '" + declared.name + "' of " + file, o.unit_where);
+    o.unit = declared.unit;
+    o.unit_where = declared.unit_where;
+  }
+  declared = std::move(o);
 }
 
 Env evaluateVariables(const std::vector<VariableDef>& defs) {
@@ -141,12 +156,14 @@ Env evaluateVariables(const std::vector<VariableDef>& defs) {
     done[pick] = true;
     if (d.ready) {
       env.vars[d.name] = *d.ready;
+      env.vars[d.name].unit = d.unit;
       if (d.ready_flat) env.flat.insert(d.name);
       continue;
     }
     Numeric n;
     try {
       n = evalNumeric(d.numeric, env, d.where, d.source);
+      units::checkBareName(d.numeric, env.vars, d.unit, "variable '" + d.name + "'", d.where);
     } catch (const Error& e) {
       // An override's error must say it came from the command line, not from the file.
       if (d.source.rfind("--set ", 0) != 0) throw;
@@ -154,6 +171,7 @@ Env evaluateVariables(const std::vector<VariableDef>& defs) {
     }
     Variable v;
     v.number = n.m;
+    v.unit = d.unit;
     v.where = d.where;
     env.vars[d.name] = std::move(v);
     if (n.shape == Numeric::Shape::Flat) env.flat.insert(d.name);

@@ -20,6 +20,8 @@ struct VariableDef {
   std::optional<Variable> ready;  // already evaluated: string values, superblock params
   bool ready_flat = false;
   Json numeric;  // otherwise the numeric value to evaluate: number, array or expression string
+  std::string unit;     // as declared (checked to parse); an override takes its declaration's
+  Location unit_where;
 
   bool isString() const { return ready && ready->is_string; }
 };
@@ -29,6 +31,10 @@ struct VariableDef {
 std::vector<VariableDef> parseVariables(const Json& section, const Location& base,
                                         const std::string& pointer,
                                         const std::filesystem::path& dir);
+
+// Replaces `declared` by the override `o` (--set, a superblock's params, an extending file), which
+// keeps the declared unit; a unit the override declares itself must agree with it. `file` declared it.
+void applyOverride(VariableDef& declared, VariableDef o, const std::string& file);
 
 // Evaluates the definitions, each after the variables its expressions name (file order
 // otherwise), so that an override changes every variable defined from it. Throws Error.

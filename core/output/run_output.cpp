@@ -124,14 +124,24 @@ void writeRun(const std::filesystem::path& dir, const DiagramNode& diagram, cons
                   {"name", diagram.name},
                   {"hash", jsonHash(diagram.resolved)}};
   j["resolved"] = diagram.resolved;
-  // The top-level variables as the loader resolved them (it keeps their written shape).
+  // The top-level variables as the loader resolved them (it keeps their written shape), and the
+  // declared units apart, so that "variables" holds plain values. The resolved diagram writes a
+  // variable with a unit as {"value", "unit"}.
+  nlohmann::json vars = nlohmann::json::object(), units = nlohmann::json::object();
   if (diagram.resolved.is_object() && diagram.resolved.contains("variables")) {
-    j["variables"] = diagram.resolved["variables"];
+    for (const auto& [name, v] : diagram.resolved["variables"].items()) {
+      const bool with_unit = v.is_object() && v.contains("unit");
+      vars[name] = with_unit ? v["value"] : v;
+      if (with_unit) units[name] = v["unit"];
+    }
   } else {
-    nlohmann::json vars = nlohmann::json::object();
-    for (const auto& [name, v] : diagram.variables) vars[name] = variableJson(v);
-    j["variables"] = std::move(vars);
+    for (const auto& [name, v] : diagram.variables) {
+      vars[name] = variableJson(v);
+      if (!v.unit.empty()) units[name] = v.unit;
+    }
   }
+  j["variables"] = std::move(vars);
+  j["units"] = std::move(units);
   j["seed"] = sim.seed;
   j["solver"] = {{"name", sim.solver},
                  {"step", sim.step},

@@ -71,6 +71,8 @@ TEST(RunOutput, FilesReadBack) {
   Variable v;
   v.number = Eigen::MatrixXd::Constant(1, 1, 2.5);
   d.variables["K"] = v;
+  v.unit = "rad/s";
+  d.variables["w"] = v;
   auto m = compile(d, testRegistry());
   RunResult r = simulate(*m);
   ASSERT_TRUE(r.complete);
@@ -104,6 +106,8 @@ TEST(RunOutput, FilesReadBack) {
   EXPECT_EQ(j["diagram"]["hash"].get<std::string>().size(), 64u);
   EXPECT_EQ(j["resolved"], d.resolved);
   EXPECT_EQ(j["variables"]["K"], 2.5);
+  EXPECT_EQ(j["variables"]["w"], 2.5);
+  EXPECT_EQ(j["units"], nlohmann::json({{"w", "rad/s"}}));  // only the variables that declare one
   EXPECT_EQ(j["seed"], 42);
   EXPECT_EQ(j["solver"]["name"], "rk4");
   EXPECT_EQ(j["solver"]["step"], 0.01);
@@ -120,11 +124,16 @@ TEST(RunOutput, FilesReadBack) {
   EXPECT_GE(j["wall_time_s"].get<double>(), 0.0);
   EXPECT_EQ(j.dump(2) + "\n", slurp(dir / "run.json"));  // pretty, 2 spaces
 
-  // With the loader's resolved variables present, those are written as they are.
-  d.resolved["variables"] = {{"K", nlohmann::json::array({nlohmann::json::array({1, 2})})}};
+  // With the loader's resolved variables present, those are written as they are; the units of
+  // those written {"value", "unit"} apart.
+  d.resolved["variables"] = {{"K", nlohmann::json::array({nlohmann::json::array({1, 2})})},
+                             {"T", {{"value", 0.01}, {"unit", "s"}}}};
   writeRun(dir, d, *m, r, testRegistry());
   const nlohmann::json j2 = nlohmann::json::parse(slurp(dir / "run.json"));
   EXPECT_EQ(j2["variables"]["K"], nlohmann::json::parse("[[1, 2]]"));
+  EXPECT_EQ(j2["variables"]["T"], 0.01);
+  EXPECT_EQ(j2["units"], nlohmann::json({{"T", "s"}}));
+  EXPECT_EQ(j2["resolved"]["variables"]["T"]["unit"], "s");
   EXPECT_EQ(j2["diagram"]["hash"], jsonHash(d.resolved));
   EXPECT_NE(j2["diagram"]["hash"], j["diagram"]["hash"]);
 }

@@ -1,5 +1,8 @@
 superblock_add_test(test_loader
   SOURCES test_json.cpp test_variables.cpp test_params.cpp test_structure.cpp test_superblock.cpp
-          test_extends.cpp loader_fixture.cpp)
+          test_extends.cpp test_units.cpp loader_fixture.cpp
+  PLUGINS superblock_std superblock_aero superblock_adaptive)
 target_compile_definitions(test_loader PRIVATE
   LOADER_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+# test_units.cpp tests the loader's units module (core/load/units.hpp) directly.
+target_include_directories(test_loader PRIVATE "${PROJECT_SOURCE_DIR}/core")

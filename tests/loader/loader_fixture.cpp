@@ -34,13 +34,18 @@ ParamSpec spec(std::string name, ParamKind kind, nlohmann::json def,
   return s;
 }
 
+ParamSpec withUnit(ParamSpec s, std::string unit) {
+  s.unit = std::move(unit);
+  return s;
+}
+
 }  // namespace
 
 Registry& testRegistry() {
   static Registry* registry = [] {
     auto* r = new Registry();
     addFake(*r, "Gain", {spec("K", ParamKind::Scalar, nullptr)});
-    addFake(*r, "Step", {spec("time", ParamKind::Scalar, 1.0), spec("before", ParamKind::Scalar, 0.0),
+    addFake(*r, "Step", {withUnit(spec("time", ParamKind::Scalar, 1.0), "s"), spec("before", ParamKind::Scalar, 0.0),
                          spec("after", ParamKind::Scalar, 1.0)});
     addFake(*r, "TF", {spec("num", ParamKind::Vector, nullptr), spec("den", ParamKind::Vector, nullptr)});
     addFake(*r, "SS", {spec("A", ParamKind::Matrix, nullptr),
@@ -53,6 +58,11 @@ Registry& testRegistry() {
              spec("m", ParamKind::Matrix, nlohmann::json::parse("[[1, 0], [0, 1]]")),
              spec("str", ParamKind::String, "abc"), spec("p", ParamKind::Path, "default.csv")});
     addFake(*r, "Sink", {});
+    addFake(*r, "Sine", {withUnit(spec("frequency", ParamKind::Scalar, 1.0), "rad/s"),
+                         withUnit(spec("phase", ParamKind::Scalar, 0.0), "rad")});
+    addFake(*r, "Limit", {withUnit(spec("angle", ParamKind::Scalar, 0.0), "deg")});
+    addFake(*r, "Schedule",
+            {withUnit(spec("rows", ParamKind::Matrix, nlohmann::json::parse("[[0, 0, 0, 1]]")), "s, s, -, -")});
     return r;
   }();
   return *registry;

@@ -15,13 +15,16 @@ namespace loader_test {
 
 // A registry with the core types plus fakes:
 //   Gain  {K: Scalar, required}
-//   Step  {time: Scalar = 1, before: Scalar = 0, after: Scalar = 1}
+//   Step  {time: Scalar = 1 (s), before: Scalar = 0, after: Scalar = 1}
 //   TF    {num: Vector, required; den: Vector, required}
 //   SS    {A: Matrix, required; x0: Vector = [0]}
 //   Table {file: Path, required; method: String = "linear", choices linear|nearest|cubic}
 //   Kinds {s: Scalar = 1.5, n: Integer = 3, b: Boolean = false, v: Vector = [1, 2],
 //          m: Matrix = [[1, 0], [0, 1]], str: String = "abc", p: Path = "default.csv"}
 //   Sink  {}
+//   Sine  {frequency: Scalar = 1 (rad/s), phase: Scalar = 0 (rad)}
+//   Limit {angle: Scalar = 0 (deg)}
+//   Schedule {rows: Matrix = [[0, 0, 0, 1]] (s, s, -, -)}
 superblock::Registry& testRegistry();
 
 // Loads a diagram written inline (JSON text), as if it were the file `file`.

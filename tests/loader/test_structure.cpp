@@ -110,7 +110,10 @@ TEST(LoaderResolved, ContainsEvaluatedNumbersAndInlinedSubDiagrams) {
   DiagramNode d = loadDiagram(dataDir() / "second_order.json", testRegistry());
   const nlohmann::json& r = d.resolved;
   EXPECT_EQ(r["format"], "superblock/1");
-  EXPECT_DOUBLE_EQ(r["variables"]["wn2"].get<double>(), 16.0);
+  EXPECT_DOUBLE_EQ(r["variables"]["wn"].get<double>(), 4.0);
+  // A variable that declares a unit keeps it: {"value", "unit"}, as a diagram may write it.
+  EXPECT_DOUBLE_EQ(r["variables"]["wn2"]["value"].get<double>(), 16.0);
+  EXPECT_EQ(r["variables"]["wn2"]["unit"], "rad^2/s^2");
   EXPECT_EQ(r["variables"]["command_file"], "data/cmd.csv");
   const nlohmann::json& plant = r["blocks"][1];
   ASSERT_EQ(plant["id"], "plant");

@@ -27,6 +27,7 @@ struct Variable {
   Eigen::MatrixXd number;  // scalar: 1x1
   std::string text;
   std::filesystem::path base_dir;  // directory of the file that wrote a string value (for paths)
+  std::string unit;                // as declared ("s", "deg, deg/s"); empty when none is
   Location where;
 };
 using Scope = std::map<std::string, Variable>;
