@@ -4,6 +4,7 @@
 
 #include "load/expression.hpp"
 #include "load/load_internal.hpp"
+#include "load/units.hpp"
 #include "superblock/host/registry.hpp"
 
 namespace superblock::detail {
@@ -100,8 +101,9 @@ BlockNode loadBlock(Loading& load, const Json& b, const std::string& rel, const 
   if (b.contains("sample_time") || params.contains("sample_time")) {
     const bool on_block = b.contains("sample_time");
     node.sample_time_where = loc(on_block ? "/sample_time" : "/params/sample_time");
-    node.sample_time =
-        evalSampleTime(on_block ? b["sample_time"] : params["sample_time"], env, node.sample_time_where);
+    const Json& st = on_block ? b["sample_time"] : params["sample_time"];
+    node.sample_time = evalSampleTime(st, env, node.sample_time_where);
+    units::checkBareName(st, env.vars, "s", "sample_time", node.sample_time_where);
     resolved["sample_time"] = sampleTimeJson(*node.sample_time);
   }
 
@@ -125,7 +127,9 @@ BlockNode loadBlock(Loading& load, const Json& b, const std::string& rel, const 
   for (const auto& spec : info.params) {
     ParamValue v;
     if (params.contains(spec.name)) {
-      v = evalParam(spec, node.type, params[spec.name], env, src.dir, loc(childPointer("/params", spec.name)), true);
+      const Location w = loc(childPointer("/params", spec.name));
+      v = evalParam(spec, node.type, params[spec.name], env, src.dir, w, true);
+      units::checkBareName(params[spec.name], env.vars, spec.unit, "'" + spec.name + "' of " + node.type, w);
     } else if (spec.default_value.is_null()) {
       throw Error(ErrorCode::MissingKey, loc(b.contains("params") ? "/params" : ""),
                   "missing required parameter '" + spec.name + "' of " + node.type + " (" + toString(spec.kind) +

@@ -49,7 +49,7 @@ DiagramNode loadLevel(Loading& load, const Json& doc, const Source& src, const O
   if (doc.contains("variables")) defs = parseVariables(doc["variables"], here, src.prefix + "/variables", src.dir);
   for (auto& o : overrides(defs)) {
     auto it = std::find_if(defs.begin(), defs.end(), [&](const VariableDef& d) { return d.name == o.name; });
-    *it = std::move(o);
+    applyOverride(*it, std::move(o), src.file);
   }
   Env env = evaluateVariables(defs);
   Json vars = Json::object();

@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "load/load_internal.hpp"
+#include "load/units.hpp"
 
 namespace superblock::detail {
 
@@ -97,6 +98,7 @@ std::vector<VariableDef> superBlockOverrides(const std::vector<VariableDef>& dec
       v.number = n.m;
       def.ready_flat = n.shape == Numeric::Shape::Flat;
     }
+    units::checkBareName(value, env.vars, it->unit, "'" + key + "' of SuperBlock '" + node.id + "'", w);
     resolved_params[key] = variableJson(v, def.ready_flat);
     def.ready = std::move(v);
     out.push_back(std::move(def));

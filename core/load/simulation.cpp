@@ -1,6 +1,8 @@
 // The "simulation" section: its table of keys, and every check of it.
 #include "load/simulation.hpp"
 
+#include "load/units.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <type_traits>
@@ -25,6 +27,10 @@ Rule atLeast(double minimum, ErrorCode code = ErrorCode::ParamValue) { return {m
 Rule onStepGrid(Rule r) {
   r.on_step_grid = true;
   return r;
+}
+SimulationKey inSeconds(SimulationKey k) {
+  k.unit = "s";
+  return k;
 }
 
 template <class T>
@@ -77,17 +83,17 @@ const SimulationKey& keyNamed(const std::string& name) {
 
 const std::vector<SimulationKey>& simulationKeys() {
   static const std::vector<SimulationKey> keys = {
-      number("t_final", &SimulationSpec::t_final, 10.0, onStepGrid(above(0.0)), "end time, s; a multiple of step"),
+      inSeconds(number("t_final", &SimulationSpec::t_final, 10.0, onStepGrid(above(0.0)), "end time, s; a multiple of step")),
       choice("solver", &SimulationSpec::solver, "rk4", {"rk4", "euler", "dopri5"},
              "rk4 and euler fixed-step, dopri5 variable-step"),
-      number("step", &SimulationSpec::step, 0.001, above(0.0, ErrorCode::SampleTime),
-             "base step h, s; the grid of all sample hits"),
+      inSeconds(number("step", &SimulationSpec::step, 0.001, above(0.0, ErrorCode::SampleTime),
+                       "base step h, s; the grid of all sample hits")),
       number("rtol", &SimulationSpec::rtol, 1e-6, above(0.0), "dopri5 relative tolerance"),
       number("atol", &SimulationSpec::atol, 1e-9, above(0.0), "dopri5 absolute tolerance"),
       number("seed", &SimulationSpec::seed, 1, atLeast(0.0),
              "run seed; each random block's stream is derived from it and the block's path"),
-      number("log_interval", &SimulationSpec::log_interval, 0.0, onStepGrid(atLeast(0.0, ErrorCode::SampleTime)),
-             "0: log every base step, else a multiple of step, s"),
+      inSeconds(number("log_interval", &SimulationSpec::log_interval, 0.0, onStepGrid(atLeast(0.0, ErrorCode::SampleTime)),
+                       "0: log every base step, else a multiple of step, s")),
   };
   return keys;
 }
@@ -116,6 +122,7 @@ SimulationSpec readSimulation(const Json* section, const Location& where, const 
         continue;
       }
       const double x = evalScalar(value, env, w, what(k));
+      if (!k.unit.empty()) units::checkBareName(value, env.vars, k.unit, what(k), w);
       checkNumber(k, x, w, true);
       if (const auto* real_field = std::get_if<double SimulationSpec::*>(&k.field))
         spec.*(*real_field) = x;

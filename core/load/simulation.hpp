@@ -36,6 +36,7 @@ struct SimulationKey {
   std::vector<std::string> choices;  // strings: the allowed values
   ErrorCode code = ErrorCode::ParamValue;  // of a value that breaks the key's rule
   std::string doc;
+  std::string unit;  // a variable passed by name must agree with it (units.hpp); "" = no check
 
   bool isNumber() const { return !std::holds_alternative<std::string SimulationSpec::*>(field); }
   bool isInteger() const { return std::holds_alternative<std::uint64_t SimulationSpec::*>(field); }
