@@ -42,11 +42,22 @@ bool parse(QCommandLineParser& parser, const QStringList& args, int& exit_code) 
   return true;
 }
 
-void loadAllPlugins(Registry& registry, const QCommandLineParser& parser) {
-  std::vector<std::string> paths;
+void loadAllPlugins(Registry& registry, const QCommandLineParser& parser, bool warn) {
+  std::vector<std::string> paths, warnings;
   if (parser.optionNames().contains("plugin-path"))
     for (const QString& p : parser.values("plugin-path")) paths.push_back(p.toStdString());
-  loadPlugins(registry, pluginSearchPath(paths));
+  loadPlugins(registry, pluginSearchPath(paths, &warnings));
+  if (!warn) return;
+  for (const PluginFailure& f : registry.failures()) {
+    std::string missing;  // a declared type may still come from another plugin
+    for (const auto& t : f.blocks)
+      if (!registry.find(t)) missing += (missing.empty() ? "" : ", ") + t;
+    warnings.push_back("plugin not loaded: " + f.file + ": " + f.message +
+                       (f.blocks.empty()   ? " (its block types are not available)"
+                        : missing.empty() ? ""
+                                          : " (its block types are not available: " + missing + ")"));
+  }
+  for (const auto& w : warnings) std::cerr << "superblock: warning: " << w << "\n";
 }
 
 std::string diagramArgument(const QCommandLineParser& parser, const char* command) {

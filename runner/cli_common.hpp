@@ -29,8 +29,10 @@ void addDiagramOptions(QCommandLineParser& parser);
 // setting exit_code.
 bool parse(QCommandLineParser& parser, const QStringList& args, int& exit_code);
 
-// Loads every plugin from the search path built from --plugin-path.
-void loadAllPlugins(Registry& registry, const QCommandLineParser& parser);
+// Loads every plugin from the search path built from --plugin-path (Error(Usage) for one that is not
+// a folder). A plugin that fails to load is left out; with `warn`, each failure and each
+// SUPERBLOCK_PLUGIN_PATH entry that is not a folder is a warning on stderr.
+void loadAllPlugins(Registry& registry, const QCommandLineParser& parser, bool warn = true);
 // LoadOptions from --set, --t-final and --seed. Throws Error(Usage) on malformed values.
 LoadOptions diagramOptions(const QCommandLineParser& parser);
 // The one positional DIAGRAM argument of `command`; Error(Usage) unless there is exactly one.

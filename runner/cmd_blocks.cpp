@@ -128,7 +128,9 @@ std::string markdown(const Registry& registry) {
 
 int blocksCommand(const QStringList& args) {
   QCommandLineParser parser;
-  parser.setApplicationDescription("List the block types of every loaded plugin.");
+  parser.setApplicationDescription(
+      "List the block types of every loaded plugin. A plugin that fails to load is left out: a warning on "
+      "stderr names its file and why (with --json it is also listed under \"failed\"); the exit code stays 0.");
   addPluginOptions(parser);
   parser.addOption({"json", "Print the full metadata of every block type as JSON."});
   parser.addOption({"markdown", "Print the block reference (docs/blocks.md) as Markdown."});
@@ -146,10 +148,14 @@ int blocksCommand(const QStringList& args) {
       return kExitOk;
     }
     if (parser.isSet("json")) {
-      nlohmann::json out = {{"plugins", nlohmann::json::array()}, {"blocks", nlohmann::json::array()}};
+      nlohmann::json out = {{"plugins", nlohmann::json::array()},
+                            {"failed", nlohmann::json::array()},
+                            {"blocks", nlohmann::json::array()}};
       for (const auto& p : registry.plugins())
         out["plugins"].push_back({{"name", p.name}, {"version", p.version}, {"api", p.api},
                                   {"file", p.file}, {"description", p.description}, {"blocks", p.blocks}});
+      for (const auto& f : registry.failures())
+        out["failed"].push_back({{"file", f.file}, {"name", f.name}, {"blocks", f.blocks}, {"message", f.message}});
       for (const auto& type : registry.types()) {
         nlohmann::json j = toJson(*registry.find(type));
         j["plugin"] = registry.pluginOf(type);

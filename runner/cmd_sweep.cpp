@@ -82,7 +82,9 @@ int sweepCommand(const QStringList& args) {
     sweep::SweepSpec spec = sweep::loadSweep(file);
     spec.accelerate = parser.isSet("accelerate");
     Registry registry;
-    loadAllPlugins(registry, parser);  // on this thread: the plugins' Qt objects belong to it
+    // On this thread: the plugins' Qt objects belong to it. Under mpirun rank 0 alone warns.
+    const std::optional<mpi::Placement> placed = mpi::placementFromEnvironment();
+    loadAllPlugins(registry, parser, !placed || placed->rank == 0);
     const unsigned threads = threadOption(parser, mpi::launched());
     const std::size_t total = sweep::caseCount(spec);
     const fs::path results = out / "results.csv";

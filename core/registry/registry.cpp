@@ -1,5 +1,7 @@
 #include "superblock/host/registry.hpp"
 
+#include <algorithm>
+
 namespace superblock {
 
 Registry::Registry() { registerBuiltinBlocks(*this); }
@@ -10,6 +12,14 @@ void Registry::beginPlugin(PluginInfo info) {
 }
 
 void Registry::endPlugin() { current_ = "builtin"; }
+
+void Registry::removePlugin(const std::string& name) {
+  std::erase_if(types_, [&](const auto& t) { return owner_.at(t.first) == name; });
+  std::erase_if(owner_, [&](const auto& o) { return o.second == name; });
+  std::erase_if(plugins_, [&](const PluginInfo& p) { return p.name == name; });
+}
+
+void Registry::addFailure(PluginFailure failure) { failures_.push_back(std::move(failure)); }
 
 void Registry::add(BlockTypeInfo info) {
   if (info.type.empty()) throw Error(ErrorCode::Plugin, {}, "plugin '" + current_ + "' registered a block type with an empty id");
@@ -33,6 +43,10 @@ const BlockTypeInfo* Registry::find(const std::string& type) const {
 
 const BlockTypeInfo& Registry::get(const std::string& type, const Location& where) const {
   if (const BlockTypeInfo* info = find(type)) return *info;
+  for (const PluginFailure& f : failures_)
+    if (std::find(f.blocks.begin(), f.blocks.end(), type) != f.blocks.end())
+      throw Error(ErrorCode::UnknownBlockType, where,
+                  "block type '" + type + "' is not available: its plugin " + f.file + " failed to load: " + f.message);
   throw Error(ErrorCode::UnknownBlockType, where,
               "unknown block type '" + type + "'" + didYouMean(type, types()) +
                   " (run 'superblock blocks' to list the loaded types)");

@@ -1,7 +1,7 @@
 # Broken plugins, each in its own folder so that a test can point --plugin-path at exactly one.
 set(_fixture_root "${PROJECT_BINARY_DIR}/test-plugins")
 set(_fixture_targets "")
-foreach(name wrong_api duplicate throws)
+foreach(name wrong_api duplicate throws throws_other missing_type reserved_name)
   superblock_add_plugin(fixture_${name} METADATA fixtures/${name}.json SOURCES fixtures/${name}.cpp)
   set_target_properties(fixture_${name} PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${_fixture_root}/${name}")
   list(APPEND _fixture_targets fixture_${name})

@@ -274,6 +274,20 @@ TEST(SweepCli, RankCountDoesNotChangeTheResults) {
     }
 }
 
+// A plugin that fails to load is reported by rank 0 alone, and the sweep (std blocks only) runs.
+TEST(SweepCli, AFailedPluginIsReportedOnceOnSeveralRanks) {
+  if (std::string(SUPERBLOCK_MPIRUN).empty()) GTEST_SKIP() << "mpirun not installed";
+  const fs::path dir = scratchDir("sweep_mpi_failed_plugin");
+  const std::string fixture = std::string(FIXTURE_PLUGIN_ROOT) + "/missing_type";
+  const Outcome o = mpiSweep(2, sweepData("grid_only.json"), dir, " --plugin-path " + fixture);
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  EXPECT_EQ(o.output, "superblock: warning: plugin not loaded: " + fixture +
+                          "/libfixture_missing_type.so: plugin 'fixture_missing_type' registered other block types "
+                          "than its metadata declares; declared but not registered: FixtureMissing (its block "
+                          "types are not available: FixtureRegistered, FixtureMissing)\n");
+  EXPECT_EQ(readTable(dir / "results.csv").rows.size(), 3u);
+}
+
 TEST(SweepCli, ABadSweepOnSeveralRanksFailsWithItsErrorAndDoesNotHang) {
   if (std::string(SUPERBLOCK_MPIRUN).empty()) GTEST_SKIP() << "mpirun not installed";
   const fs::path dir = scratchDir("sweep_mpi_bad");

@@ -18,6 +18,14 @@ struct PluginInfo {
   std::vector<std::string> blocks;
 };
 
+// A plugin the loader refused (plugin_loader.hpp); none of its block types is in the registry.
+struct PluginFailure {
+  std::string file;
+  std::string name;                 // empty when the metadata did not give it
+  std::vector<std::string> blocks;  // the declared block types, when the metadata listed them
+  std::string message;              // why it was refused
+};
+
 class Registry {
  public:
   // A new registry holds the structural types of the core: SuperBlock, Inport and Outport.
@@ -26,7 +34,8 @@ class Registry {
   // plugins. Types registered while no plugin is current belong to "builtin".
   void add(BlockTypeInfo info);
   const BlockTypeInfo* find(const std::string& type) const;
-  // Throws Error(UnknownBlockType) with a "did you mean" suggestion; `where` locates the use.
+  // Throws Error(UnknownBlockType) with a "did you mean" suggestion; `where` locates the use. For a
+  // type declared by a plugin that failed to load, the message names that plugin's file and why.
   const BlockTypeInfo& get(const std::string& type, const Location& where) const;
   std::vector<std::string> types() const;  // sorted
   const std::string& pluginOf(const std::string& type) const;
@@ -35,11 +44,16 @@ class Registry {
   // Used by the plugin loader around a plugin's registerBlocks().
   void beginPlugin(PluginInfo info);
   void endPlugin();
+  // Removes a plugin's entry and every type it registered (a refused plugin's, by the loader).
+  void removePlugin(const std::string& name);
+  void addFailure(PluginFailure failure);
+  const std::vector<PluginFailure>& failures() const { return failures_; }
 
  private:
   std::map<std::string, BlockTypeInfo> types_;
   std::map<std::string, std::string> owner_;
   std::vector<PluginInfo> plugins_;
+  std::vector<PluginFailure> failures_;
   std::string current_ = "builtin";
 };
 
