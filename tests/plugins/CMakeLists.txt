@@ -2,7 +2,7 @@
 set(_fixture_root "${PROJECT_BINARY_DIR}/test-plugins")
 set(_fixture_targets "")
 # Hand-written Qt plugins (not superblock_add_plugin), so that their metadata can be wrong.
-foreach(name wrong_api duplicate throws)
+foreach(name wrong_api duplicate throws throws_other missing_type reserved_name)
   add_library(fixture_${name} MODULE fixtures/${name}.cpp fixtures/${name}.json)
   set_target_properties(fixture_${name} PROPERTIES AUTOMOC ON PREFIX "lib"
     LIBRARY_OUTPUT_DIRECTORY "${_fixture_root}/${name}")
