@@ -1,5 +1,6 @@
 // Integrator: y = x, dx/dt = u, with optional limits lower <= x <= upper.
 #include "kernels/continuous.hpp"
+#include "kernels/routing.hpp"
 #include "superblock/sdk.hpp"
 
 namespace superblock::stdblocks {

@@ -2,8 +2,8 @@
 
 namespace superblock::stdblocks {
 
-StateSpaceModel readStateSpace(const Params& p) {
-  StateSpaceModel m{p.matrix("A"), p.matrix("B"), p.matrix("C"), p.matrix("D"), p.vector("x0")};
+void LinearSystem::checkSystem(const Params& p) {
+  StateSpaceModel m{std::move(A_), std::move(B_), std::move(C_), std::move(D_), std::move(x0_)};
   const Eigen::Index n = m.A.rows();
   if (n == 0 || m.A.cols() != n) p.fail("A", "A is " + shape(m.A) + "; it must be square");
   if (m.B.rows() != n)
@@ -25,7 +25,13 @@ StateSpaceModel readStateSpace(const Params& p) {
     p.fail("x0", "A is " + shape(m.A) + " but x0 has " + std::to_string(m.x0.size()) + " elements; give " +
                      std::to_string(n) + " values (or 0)");
   }
-  return m;
+  useSystem(std::move(m));
+}
+
+void LinearSystem::systemWidths(Widths& w, const Location& where) {
+  requireIn(w, 0, static_cast<int>(m_.B.cols()), where, "u", "B is " + shape(m_.B) + " and D is " + shape(m_.D),
+            rounds_.settled());
+  requireOut(w, 0, static_cast<int>(m_.C.rows()), where, "y", "C is " + shape(m_.C) + " and D is " + shape(m_.D));
 }
 
 }  // namespace superblock::stdblocks

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "block_util.hpp"
-#include "std_blocks.hpp"
+#include "kernels/sources.hpp"
+#include "law_block.hpp"
 
 namespace superblock::stdblocks {
 namespace {
@@ -53,9 +53,9 @@ bool parseNumber(const std::string& field, double& value) {
   return end == field.c_str() + field.size() && errno != ERANGE && std::isfinite(value);
 }
 
-// Reads a CSV table: optional header line, then rows of numbers, first column time.
-Eigen::MatrixXd readCsv(const Params& p) {
-  const std::string& file = p.string("file");
+// Reads a CSV table: optional header line, then rows of numbers, first column time. `p` locates
+// the errors at the parameter.
+Eigen::MatrixXd readCsv(const std::string& file, const Params& p) {
   std::error_code ec;
   const bool is_dir = std::filesystem::is_directory(file, ec);  // opens fine, then reads nothing
   std::ifstream in(file);
@@ -106,8 +106,7 @@ Eigen::MatrixXd readCsv(const Params& p) {
   return m;
 }
 
-Eigen::MatrixXd readPoints(const Params& p) {
-  Eigen::MatrixXd m = p.matrix("points");
+Eigen::MatrixXd checkPoints(const Eigen::MatrixXd& m, const Params& p) {
   if (m.cols() < 2)
     p.fail("points", "points is " + shape(m) + "; expected rows [t, v1, v2, ...] with at least 2 columns");
   if (m.rows() < 1) p.fail("points", "points has no rows");
@@ -119,121 +118,57 @@ Eigen::MatrixXd readPoints(const Params& p) {
   return m;
 }
 
-class Table final : public Block, public Memoryless, public GeneratesCode {
+class Table final : public LawBlock<Table>, public Memoryless {
  public:
-  explicit Table(const Params& p) {
+  static auto declare() {
+    return Declaration<Table>("Table", "sources",
+                              "A function of time given as a table: rows [t, v1, v2, ...] with strictly increasing "
+                              "t, either inline (points) or in a CSV file (file; an optional header line, '#' "
+                              "comments, comma- or blank-separated, first column time). Exactly one of points and "
+                              "file. Between rows the output is interpolated linearly or held; before the first "
+                              "and after the last row it holds the end values.")
+        .param("points", &Table::points_, nlohmann::json::array(), "table rows [[t, v1, ...], ...]; required unless file is given")
+        .param("file", &Table::file_, "none", "CSV file with the table (first column time); required unless points is given")
+        .file()
+        .param("interpolation", &Table::interpolation_, "linear", "between rows: linear, or hold the earlier row")
+        .choices({"linear", "hold"})
+        .output("y", "interpolated values")
+        .width("table columns - 1", [](const Table& b) { return b.values_.cols(); })
+        .feedthrough(none)
+        .sampleTime(SampleTimeRule::Source)
+        .example(R"({"id": "profile", "params": {"points": [[0, 0], [1, 1], [3, 1], [4, 0]], "interpolation": "linear"}})");
+  }
+
+  void setup(const Params& p) {
     const bool has_points = p.given("points"), has_file = p.given("file");
     if (has_points == has_file)
       p.failBlock(has_points ? "give either points or file, not both"
                              : "Table needs points ([[t, v1, ...], ...]) or file (a CSV file)");
-    const Eigen::MatrixXd m = has_points ? readPoints(p) : readCsv(p);
+    const Eigen::MatrixXd m = has_points ? checkPoints(points_, p) : readCsv(file_, p);
     times_ = m.col(0);
     values_ = m.rightCols(m.cols() - 1);
-    const std::string& mode = p.string("interpolation");
-    if (mode == "linear") linear_ = true;
-    else if (mode == "hold") linear_ = false;
-    else p.fail("interpolation", "interpolation is '" + mode + "'; expected 'linear' or 'hold'");
-    addOutput("y", static_cast<int>(values_.cols()));
+    linear_ = interpolation_ == "linear";  // else "hold" (the declared choices)
   }
 
-  void initialize(const InitContext&) override {
-    cursor_ = 0;
-    tp_ = times_.data(), vp_ = values_.data();
-  }
+  void initialize(const InitContext&) override { cursor_ = 0; }
 
-  // output() statement for statement: the end rows held, else the segment found from the cursor.
-  bool writeCode(Method m, CodeWriter& w) override {
-    if (m != Method::Output) return false;
-    const Eigen::Index last = times_.size() - 1, rows = values_.rows(), width = values_.cols();
-    const std::string T = w.local(), V = w.local(), c = w.field(&cursor_, "long"), t = w.time();
-    auto at = [&](const std::string& row, Eigen::Index j) { return V + "[" + row + " + " + std::to_string(j * rows) + "]"; };
-    const std::string L = std::to_string(last);
-    w.line("const double* " + T + " = " + w.field(&tp_, "const double*") + ";");
-    w.line("const double* " + V + " = " + w.field(&vp_, "const double*") + ";");
-    std::string first, end;
-    for (Eigen::Index j = 0; j < width; ++j) {
-      first += w.out(0, static_cast<int>(j)) + " = " + at("0", j) + "; ";
-      end += w.out(0, static_cast<int>(j)) + " = " + at(L, j) + "; ";
-    }
-    w.line("if (" + t + " <= " + T + "[0] || " + L + " == 0) { " + first + "}");
-    w.line("else if (" + t + " >= " + T + "[" + L + "]) { " + end + "}");
-    w.line("else {");
-    w.line("  while (" + c + " + 1 < " + L + " && " + t + " >= " + T + "[" + c + " + 1]) ++" + c + ";");
-    w.line("  while (" + c + " > 0 && " + t + " < " + T + "[" + c + "]) --" + c + ";");
-    const std::string i = w.local();
-    w.line("  const long " + i + " = " + c + ";");
-    if (!linear_) {
-      for (Eigen::Index j = 0; j < width; ++j) w.line("  " + w.out(0, static_cast<int>(j)) + " = " + at(i, j) + ";");
-    } else {
-      const std::string f = w.local();
-      w.line("  const double " + f + " = (" + t + " - " + T + "[" + i + "]) / (" + T + "[" + i + " + 1] - " + T + "[" + i + "]);");
-      for (Eigen::Index j = 0; j < width; ++j)
-        w.line("  " + w.out(0, static_cast<int>(j)) + " = " + at(i, j) + " + " + f + " * (" + at(i + " + 1", j) + " - " +
-               at(i, j) + ");");
-    }
-    w.line("}");
-    return true;
-  }
-
-  void output(const StepContext& ctx) override {
-    double* y = outData(0);
-    const Eigen::Index last = times_.size() - 1, w = values_.cols();
-    const double t = ctx.t;
-    if (t <= times_(0) || last == 0) {
-      for (Eigen::Index j = 0; j < w; ++j) y[j] = values_(0, j);
-      return;
-    }
-    if (t >= times_(last)) {
-      for (Eigen::Index j = 0; j < w; ++j) y[j] = values_(last, j);
-      return;
-    }
-    // Segment [times_(cursor_), times_(cursor_ + 1)) containing t; time moves mostly forward.
-    while (cursor_ + 1 < last && t >= times_(cursor_ + 1)) ++cursor_;
-    while (cursor_ > 0 && t < times_(cursor_)) --cursor_;
-    const Eigen::Index i = cursor_;
-    if (!linear_) {
-      for (Eigen::Index j = 0; j < w; ++j) y[j] = values_(i, j);
-      return;
-    }
-    const double f = (t - times_(i)) / (times_(i + 1) - times_(i));
-    for (Eigen::Index j = 0; j < w; ++j) y[j] = values_(i, j) + f * (values_(i + 1, j) - values_(i, j));
+  template <class L>
+  void outputLaw(L& l) {
+    const long rows = static_cast<long>(times_.size()), width = static_cast<long>(values_.cols());
+    l.call(SUPERBLOCK_KERNEL(sbstd::table), l.time(), l.numbers(times_.data(), static_cast<int>(rows)),
+           l.numbers(values_.data(), static_cast<int>(values_.size())), l.constant(rows), l.constant(width),
+           l.constant(linear_), l.field(cursor_), l.outputs(0));
   }
 
  private:
+  Eigen::MatrixXd points_;
+  std::string file_, interpolation_;
   Eigen::VectorXd times_;
   Eigen::MatrixXd values_;  // one row per time, one column per output element
   bool linear_ = true;
-  Eigen::Index cursor_ = 0;
-  const double* tp_ = nullptr;  // times_ and values_ (column-major), for writeCode
-  const double* vp_ = nullptr;
+  long cursor_ = 0;  // the segment of the latest output
 };
+SUPERBLOCK_BLOCK(Table);
 
 }  // namespace
-
-void registerTable(Registry& registry) {
-  BlockTypeInfo info;
-  info.type = "Table";
-  info.category = "sources";
-  info.doc = "A function of time given as a table: rows [t, v1, v2, ...] with strictly increasing "
-             "t, either inline (points) or in a CSV file (file; an optional header line, '#' "
-             "comments, comma- or blank-separated, first column time). Exactly one of points and "
-             "file. Between rows the output is interpolated linearly or held; before the first "
-             "and after the last row it holds the end values. Output width = columns - 1.";
-  info.params = {
-      param("points", ParamKind::Matrix, nlohmann::json::array(), "", "table rows [[t, v1, ...], ...]; required unless file is given"),
-      param("file", ParamKind::Path, "none", "", "CSV file with the table (first column time); required unless points is given"),
-      param("interpolation", ParamKind::String, "linear", "", "between rows: linear, or hold the earlier row", {"linear", "hold"}),
-  };
-  info.outputs = {{"y", -1, "interpolated values (width = table columns - 1)"}};
-  info.sample_time = SampleTimeRule::Source;
-  info.feedthrough = "none (no inputs)";
-  info.states = "none";
-  info.example = {{"id", "profile"},
-                  {"type", "Table"},
-                  {"params", {{"points", nlohmann::json::parse("[[0, 0], [1, 1], [3, 1], [4, 0]]")},
-                              {"interpolation", "linear"}}}};
-  info.create = [](const Params& p) { return std::make_unique<Table>(p); };
-  registry.add(std::move(info));
-}
-
 }  // namespace superblock::stdblocks

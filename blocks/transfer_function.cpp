@@ -1,14 +1,13 @@
-// TransferFunction: a proper SISO num(s)/den(s), realised in controllable canonical form.
-#include "state_space_model.hpp"
-#include "std_blocks.hpp"
+// TransferFunction: a proper SISO num(s)/den(s), realised in controllable canonical form and
+// simulated as a StateSpace.
+#include "state_space.hpp"
 
 namespace superblock::stdblocks {
 namespace {
 
 // num, den in descending powers of s. With den = [1, a1, ..., an] (normalised) and num padded to
 // [b0, b1, ..., bn]: x1' = -a1 x1 - ... - an xn + u, x(i+1)' = x(i), y = sum (bi - b0 ai) xi + b0 u.
-StateSpaceModel realise(const Params& p) {
-  Eigen::VectorXd num = p.vector("num"), den = p.vector("den");
+StateSpaceModel realise(Eigen::VectorXd num, Eigen::VectorXd den, const Params& p) {
   if (den.size() == 0 || den(0) == 0.0)
     p.fail("den", "the leading coefficient of den must be nonzero (den = [" + join(den) + "])");
   if (num.size() == 0) p.fail("num", "num is empty; give at least one coefficient");
@@ -39,30 +38,37 @@ StateSpaceModel realise(const Params& p) {
   return m;
 }
 
+class TransferFunction final : public StateSpace {
+ public:
+  static auto declare() {
+    return Declaration<TransferFunction>(
+               "TransferFunction", "continuous",
+               "A continuous SISO transfer function num(s)/den(s), coefficients in descending powers "
+               "of s. It must be proper (deg num <= deg den) with a nonzero leading den coefficient; "
+               "it is realised in controllable canonical form with zero initial state (deg den = 0 "
+               "is a pure gain without states).")
+        .param("num", &TransferFunction::num_, required, "numerator coefficients, descending powers of s")
+        .param("den", &TransferFunction::den_, required, "denominator coefficients, descending powers of s")
+        .input("u", "scalar input").width(1)
+        .output("y", "scalar output").width(1)
+        .feedthrough("y", "u")
+        .when("deg num = deg den", [](const TransferFunction& b) { return b.feedthrough_; })
+        .continuousStates("n = deg den", [](const TransferFunction& b) { return b.states(); })
+        .sampleTime(SampleTimeRule::Continuous)
+        .example(R"({"id": "servo", "params": {"num": [16.0], "den": [1.0, 5.6, 16.0]}})");
+  }
+
+  void setup(const Params& p) {
+    useSystem(realise(num_, den_, p));
+    prepare();
+  }
+  // The declared scalar ports (B and C of the realisation have their shapes by construction).
+  void inferWidths(Widths& w) override { Block::inferWidths(w); }
+
+ private:
+  Eigen::VectorXd num_, den_;
+};
+SUPERBLOCK_BLOCK(TransferFunction);
+
 }  // namespace
-
-void registerTransferFunction(Registry& registry) {
-  BlockTypeInfo info;
-  info.type = "TransferFunction";
-  info.category = "continuous";
-  info.doc = "A continuous SISO transfer function num(s)/den(s), coefficients in descending powers "
-             "of s. It must be proper (deg num <= deg den) with a nonzero leading den coefficient; "
-             "it is realised in controllable canonical form with zero initial state (deg den = 0 "
-             "is a pure gain without states).";
-  info.params = {
-      param("num", ParamKind::Vector, nullptr, "", "numerator coefficients, descending powers of s"),
-      param("den", ParamKind::Vector, nullptr, "", "denominator coefficients, descending powers of s"),
-  };
-  info.inputs = {{"u", 1, "scalar input"}};
-  info.outputs = {{"y", 1, "scalar output"}};
-  info.sample_time = SampleTimeRule::Continuous;
-  info.feedthrough = "y from u when deg num = deg den";
-  info.states = "continuous: n = deg den";
-  info.example = {{"id", "servo"},
-                  {"type", "TransferFunction"},
-                  {"params", {{"num", nlohmann::json::array({16.0})}, {"den", nlohmann::json::array({1.0, 5.6, 16.0})}}}};
-  info.create = [](const Params& p) { return makeContinuousStateSpace(realise(p), p.blockLocation()); };
-  registry.add(std::move(info));
-}
-
 }  // namespace superblock::stdblocks

@@ -1,0 +1,27 @@
+// Step laws of the std nonlinear blocks, shared by their interpreted methods and accelerated
+// plans (standard headers only: this text is compiled into the plans).
+#pragma once
+
+#include <algorithm>
+
+namespace sbstd {
+
+// Saturation output: y = min(max(u, lower), upper) per element, which is std::clamp's result for
+// every input (NaN and -0 included) without branches (a rate limiter switches between its limits
+// too often for branch prediction); clipped when some y differs from its u.
+inline void saturation(const double* u, const double* lo, const double* hi, double* y, long n, bool& clipped) {
+  bool any = false;
+  for (long i = 0; i < n; ++i) {
+    y[i] = std::min(std::max(u[i], lo[i]), hi[i]);
+    any |= y[i] != u[i];
+  }
+  clipped = any;
+}
+
+// Saturation update: counts the major steps (or hits), and those at which the output was clipped.
+inline void saturationCount(bool& clipped, long& steps, long& saturated_steps) {
+  ++steps;
+  saturated_steps += clipped;
+}
+
+}  // namespace sbstd
