@@ -1,25 +1,26 @@
 // DiscreteStateSpace: x(k+1) = A x(k) + B u(k), y(k) = C x(k) + D u(k) at its sample hits.
 #include "state_space_model.hpp"
-#include "std_blocks.hpp"
+#include "superblock/sdk.hpp"
 
 namespace superblock::stdblocks {
 namespace {
 
-class DiscreteStateSpace final : public Block {
+class DiscreteStateSpace final : public Block, public LinearSystem {
  public:
-  explicit DiscreteStateSpace(const Params& p) : m_(readStateSpace(p)), where_(p.blockLocation()) {
-    feedthrough_ = m_.hasFeedthrough();
-    addInput("u");
-    addOutput("y");
+  static auto declare() {
+    return declareSystem(Declaration<DiscreteStateSpace>(
+                             "DiscreteStateSpace", "discrete",
+                             "A discrete linear system x(k+1) = A x(k) + B u(k), y(k) = C x(k) + D u(k), x(0) = "
+                             "x0, evaluated at its sample hits and held in between. Shapes as for StateSpace. "
+                             "Direct feedthrough only when D has a nonzero element."),
+                         "state transition matrix, n x n")
+        .discreteStates("n = rows of A", [](const DiscreteStateSpace& b) { return b.states(); })
+        .sampleTime(SampleTimeRule::Discrete)
+        .example(R"({"id": "acc", "sample_time": 0.01, "params": {"A": 1.0, "B": 0.01, "C": 1.0}})");
   }
 
-  void inferWidths(Widths& w) override {
-    requireIn(w, 0, static_cast<int>(m_.B.cols()), where_, "u", "B is " + shape(m_.B) + " and D is " + shape(m_.D),
-              rounds_.settled());
-    requireOut(w, 0, static_cast<int>(m_.C.rows()), where_, "y", "C is " + shape(m_.C) + " and D is " + shape(m_.D));
-  }
-  bool feedthrough(int, int) const override { return feedthrough_; }
-  int discreteStates() const override { return static_cast<int>(m_.A.rows()); }
+  void setup(const Params& p) { checkSystem(p); }
+  void inferWidths(Widths& w) override { systemWidths(w, where()); }
 
   void initialize(const InitContext&) override {
     xd() = m_.x0;
@@ -41,40 +42,9 @@ class DiscreteStateSpace final : public Block {
   }
 
  private:
-  StateSpaceModel m_;
-  Location where_;
-  InferRounds rounds_;
-  bool feedthrough_ = false;
   Eigen::VectorXd next_;
 };
+SUPERBLOCK_BLOCK(DiscreteStateSpace);
 
 }  // namespace
-
-void registerDiscreteStateSpace(Registry& registry) {
-  BlockTypeInfo info;
-  info.type = "DiscreteStateSpace";
-  info.category = "discrete";
-  info.doc = "A discrete linear system x(k+1) = A x(k) + B u(k), y(k) = C x(k) + D u(k), x(0) = "
-             "x0, evaluated at its sample hits and held in between. Shapes as for StateSpace. "
-             "Direct feedthrough only when D has a nonzero element.";
-  info.params = {
-      param("A", ParamKind::Matrix, nullptr, "", "state transition matrix, n x n"),
-      param("B", ParamKind::Matrix, nullptr, "", "input matrix, n x m"),
-      param("C", ParamKind::Matrix, nullptr, "", "output matrix, p x n"),
-      param("D", ParamKind::Matrix, 0.0, "", "feedthrough matrix, p x m; 0 = zeros"),
-      param("x0", ParamKind::Vector, 0.0, "", "initial state, n values; 0 = zeros"),
-  };
-  info.inputs = {{"u", -1, "input (width m = columns of B)"}};
-  info.outputs = {{"y", -1, "output (width p = rows of C)"}};
-  info.sample_time = SampleTimeRule::Discrete;
-  info.feedthrough = "y from u when D != 0";
-  info.states = "discrete: n = rows of A";
-  info.example = {{"id", "acc"},
-                  {"type", "DiscreteStateSpace"},
-                  {"sample_time", 0.01},
-                  {"params", {{"A", 1.0}, {"B", 0.01}, {"C", 1.0}}}};
-  info.create = [](const Params& p) { return std::make_unique<DiscreteStateSpace>(p); };
-  registry.add(std::move(info));
-}
-
 }  // namespace superblock::stdblocks

@@ -2,24 +2,33 @@
 #include <cstring>
 
 #include "routing_widths.hpp"
-#include "std_blocks.hpp"
+#include "superblock/sdk.hpp"
 
 namespace superblock::stdblocks {
 namespace {
 
 class Mux final : public Block, public NoUpdate {
  public:
-  explicit Mux(const Params& p) : widths_(readWidths(p)), where_(p.blockLocation()) {
-    for (std::size_t k = 0; k < widths_.size(); ++k) addInput("u" + std::to_string(k + 1));
-    addOutput("y");
+  static auto declare() {
+    return Declaration<Mux>("Mux", "routing",
+                            "Concatenates its inputs u1..un into one vector y, in order. widths gives one width "
+                            "per input (the number of inputs is its length); -1 takes the width of the connected "
+                            "signal.")
+        .param("widths", &Mux::widths_in_, required, "width of each input, e.g. [1, 2]; -1 = inferred")
+        .inputs("u", "one input per entry of widths", [](const Mux& b) { return b.widths_.size(); })
+        .output("y", "[u1; ...; un] (width = sum of widths)")
+        .feedthrough("y", "u")
+        .example(R"({"id": "pack", "params": {"widths": [1, 2]}})");
   }
+
+  void setup(const Params& p) { widths_ = portWidths(widths_in_, p); }
 
   void inferWidths(Widths& w) override {
     int total = 0, unknown = -1, n_unknown = 0;
     const bool settled = rounds_.settled();
     for (int k = 0; k < w.numInputs(); ++k) {
       if (widths_[k] > 0)
-        requireIn(w, k, widths_[k], where_, "u" + std::to_string(k + 1),
+        requireIn(w, k, widths_[k], where(), "u" + std::to_string(k + 1),
                   "widths[" + std::to_string(k) + "] is " + std::to_string(widths_[k]), settled);
       if (w.in(k) >= 0) {
         total += w.in(k);
@@ -29,11 +38,11 @@ class Mux final : public Block, public NoUpdate {
       }
     }
     const std::string why = "y is the concatenation of the inputs";
-    if (n_unknown == 0) requireOut(w, 0, total, where_, "y", why);
+    if (n_unknown == 0) requireOut(w, 0, total, where(), "y", why);
     else if (n_unknown == 1 && w.out(0) >= 0) {
       if (w.out(0) <= total)
-        widthError(where_, "output 'y' has width " + std::to_string(w.out(0)) + " but the known inputs already have " +
-                               std::to_string(total) + " elements, leaving none for 'u" + std::to_string(unknown + 1) + "'");
+        widthError(where(), "output 'y' has width " + std::to_string(w.out(0)) + " but the known inputs already have " +
+                                std::to_string(total) + " elements, leaving none for 'u" + std::to_string(unknown + 1) + "'");
       w.setIn(unknown, w.out(0) - total);
     }
   }
@@ -57,29 +66,11 @@ class Mux final : public Block, public NoUpdate {
   }
 
  private:
+  Eigen::VectorXd widths_in_;
   std::vector<int> widths_;
-  Location where_;
   InferRounds rounds_;
 };
+SUPERBLOCK_BLOCK(Mux);
 
 }  // namespace
-
-void registerMux(Registry& registry) {
-  BlockTypeInfo info;
-  info.type = "Mux";
-  info.category = "routing";
-  info.doc = "Concatenates its inputs u1..un into one vector y, in order. widths gives one width "
-             "per input (the number of inputs is its length); -1 takes the width of the connected "
-             "signal.";
-  info.params = {param("widths", ParamKind::Vector, nullptr, "", "width of each input, e.g. [1, 2]; -1 = inferred")};
-  info.inputs = {{"u1..un", -1, "one input per entry of widths"}};
-  info.outputs = {{"y", -1, "[u1; ...; un] (width = sum of widths)"}};
-  info.sample_time = SampleTimeRule::Inherited;
-  info.feedthrough = "y from every input";
-  info.states = "none";
-  info.example = {{"id", "pack"}, {"type", "Mux"}, {"params", {{"widths", nlohmann::json::array({1, 2})}}}};
-  info.create = [](const Params& p) { return std::make_unique<Mux>(p); };
-  registry.add(std::move(info));
-}
-
 }  // namespace superblock::stdblocks

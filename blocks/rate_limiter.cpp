@@ -2,29 +2,44 @@
 // per second downward, relative to the output at the previous major step.
 #include <algorithm>
 
-#include "block_util.hpp"
-#include "std_blocks.hpp"
+#include "superblock/sdk.hpp"
 
 namespace superblock::stdblocks {
 namespace {
 
 class RateLimiter final : public Block {
  public:
-  explicit RateLimiter(const Params& p) : rising_in_(p.vector("rising")), falling_in_(p.vector("falling")), where_(p.blockLocation()) {
+  static auto declare() {
+    return Declaration<RateLimiter>(
+               "RateLimiter", "nonlinear",
+               "Follows its input with a bounded slope: the output rises at most `rising` and falls "
+               "at most `falling` units per second (both magnitudes >= 0, scalar or per element), "
+               "measured from the output at the previous major step (kept internally). The first output equals u.")
+        .param("rising", &RateLimiter::rising_in_, required, "maximum rate of increase, units of u per second").unit("1/s")
+        .param("falling", &RateLimiter::falling_in_, required, "maximum rate of decrease (a magnitude), units of u per second")
+        .unit("1/s")
+        .input("u", "input")
+        .output("y", "rate-limited input")
+        .feedthrough("y", "u")
+        .metric("limited_steps", &RateLimiter::limited_steps_, "major steps at which some element was rate limited")
+        .sampleTime(SampleTimeRule::Continuous)
+        .example(R"({"id": "slew", "params": {"rising": 60.0, "falling": 60.0}})");
+  }
+
+  void setup(const Params& p) {
     fixed_ = commonLength(p, {"rising", "falling"});
-    for (const char* name : {"rising", "falling"}) {
-      const Eigen::VectorXd v = p.vector(name);
+    auto check = [&p](const char* name, const Eigen::VectorXd& v) {
       for (Eigen::Index i = 0; i < v.size(); ++i)
         if (!(v(i) >= 0.0))
           p.fail(name, std::string(name) + (v.size() > 1 ? "[" + std::to_string(i) + "]" : "") + " is " + num(v(i)) +
                            "; rates are magnitudes >= 0 (falling limits the decrease: 2 means -2 per second)");
-    }
-    addInput("u");
-    addOutput("y");
+    };
+    check("rising", rising_in_);
+    check("falling", falling_in_);
   }
 
   void inferWidths(Widths& w) override {
-    sameWidth(w, 0, 0, fixed_, where_, "u", "y", "rising/falling have " + std::to_string(fixed_) + " elements",
+    sameWidth(w, 0, 0, fixed_, where(), "u", "y", "rising/falling have " + std::to_string(fixed_) + " elements",
               rounds_.settled());
   }
 
@@ -60,40 +75,15 @@ class RateLimiter final : public Block {
     limited_steps_ += limited_;
   }
 
-  nlohmann::json metrics() const override { return {{"limited_steps", limited_steps_}}; }
-
  private:
   Eigen::VectorXd rising_in_, falling_in_, rising_, falling_, y_prev_;
-  Location where_;
   InferRounds rounds_;
   int fixed_ = -1;
   double t_prev_ = 0.0;
   bool have_prev_ = false, limited_ = false;
   long limited_steps_ = 0;
 };
+SUPERBLOCK_BLOCK(RateLimiter);
 
 }  // namespace
-
-void registerRateLimiter(Registry& registry) {
-  BlockTypeInfo info;
-  info.type = "RateLimiter";
-  info.category = "nonlinear";
-  info.doc = "Follows its input with a bounded slope: the output rises at most `rising` and falls "
-             "at most `falling` units per second (both magnitudes >= 0, scalar or per element), "
-             "measured from the output at the previous major step. The first output equals u.";
-  info.params = {
-      param("rising", ParamKind::Vector, nullptr, "1/s", "maximum rate of increase, units of u per second"),
-      param("falling", ParamKind::Vector, nullptr, "1/s", "maximum rate of decrease (a magnitude), units of u per second"),
-  };
-  info.inputs = {{"u", -1, "input"}};
-  info.outputs = {{"y", -1, "rate-limited input"}};
-  info.sample_time = SampleTimeRule::Continuous;
-  info.feedthrough = "y from u";
-  info.states = "none (the previous major-step output is kept internally)";
-  info.metrics = {{"limited_steps", "major steps at which some element was rate limited"}};
-  info.example = {{"id", "slew"}, {"type", "RateLimiter"}, {"params", {{"rising", 60.0}, {"falling", 60.0}}}};
-  info.create = [](const Params& p) { return std::make_unique<RateLimiter>(p); };
-  registry.add(std::move(info));
-}
-
 }  // namespace superblock::stdblocks

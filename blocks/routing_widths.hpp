@@ -8,8 +8,8 @@
 
 namespace superblock::stdblocks {
 
-inline std::vector<int> readWidths(const Params& p) {
-  const Eigen::VectorXd v = p.vector("widths");
+// The widths as integers; `p` locates the errors at the parameter.
+inline std::vector<int> portWidths(const Eigen::VectorXd& v, const Params& p) {
   std::vector<int> out;
   for (Eigen::Index i = 0; i < v.size(); ++i) {
     const double x = v(i);

@@ -1,22 +1,33 @@
 // Sine: y = amplitude sin(frequency t + phase) + bias.
 #include <cmath>
 
-#include "block_util.hpp"
-#include "std_blocks.hpp"
+#include "superblock/sdk.hpp"
 
 namespace superblock::stdblocks {
 namespace {
 
 class Sine final : public Block, public Memoryless {
  public:
-  explicit Sine(const Params& p) {
-    const int n = std::max(1, commonLength(p, {"amplitude", "frequency", "phase", "bias"}));
-    amplitude_ = broadcast(p.vector("amplitude"), n);
-    frequency_ = broadcast(p.vector("frequency"), n);
-    phase_ = broadcast(p.vector("phase"), n);
-    bias_ = broadcast(p.vector("bias"), n);
-    addOutput("y", n);
+  static auto declare() {
+    return Declaration<Sine>("Sine", "sources",
+                             "A sine wave y = amplitude sin(frequency t + phase) + bias. Each parameter is a "
+                             "scalar or one value per element (scalars are repeated). Continuous unless a "
+                             "sample_time is given.")
+        .param("amplitude", &Sine::amplitude_, 1.0, "peak amplitude")
+        .param("frequency", &Sine::frequency_, 1.0, "angular frequency").unit("rad/s")
+        .param("phase", &Sine::phase_, 0.0, "phase at t = 0").unit("rad")
+        .param("bias", &Sine::bias_, 0.0, "offset added to the sine")
+        .output("y", "the sine").width("common length of the parameters", [](const Sine& b) { return b.amplitude_.size(); })
+        .feedthrough(none)
+        .sampleTime(SampleTimeRule::Source)
+        .example(R"({"id": "wave", "params": {"amplitude": 2.0, "frequency": 6.283185307179586}})");
   }
+
+  void setup(const Params& p) {
+    const int n = std::max(1, commonLength(p, {"amplitude", "frequency", "phase", "bias"}));
+    for (Eigen::VectorXd* v : {&amplitude_, &frequency_, &phase_, &bias_}) *v = broadcast(*v, n);
+  }
+
   void output(const StepContext& ctx) override {
     double* y = outData(0);
     for (Eigen::Index i = 0; i < amplitude_.size(); ++i)
@@ -26,29 +37,7 @@ class Sine final : public Block, public Memoryless {
  private:
   Eigen::VectorXd amplitude_, frequency_, phase_, bias_;
 };
+SUPERBLOCK_BLOCK(Sine);
 
 }  // namespace
-
-void registerSine(Registry& registry) {
-  BlockTypeInfo info;
-  info.type = "Sine";
-  info.category = "sources";
-  info.doc = "A sine wave y = amplitude sin(frequency t + phase) + bias. Each parameter is a "
-             "scalar or one value per element (scalars are repeated); the output width is the "
-             "common length. Continuous unless a sample_time is given.";
-  info.params = {
-      param("amplitude", ParamKind::Vector, 1.0, "", "peak amplitude"),
-      param("frequency", ParamKind::Vector, 1.0, "rad/s", "angular frequency"),
-      param("phase", ParamKind::Vector, 0.0, "rad", "phase at t = 0"),
-      param("bias", ParamKind::Vector, 0.0, "", "offset added to the sine"),
-  };
-  info.outputs = {{"y", -1, "the sine (width = common length of the parameters)"}};
-  info.sample_time = SampleTimeRule::Source;
-  info.feedthrough = "none (no inputs)";
-  info.states = "none";
-  info.example = {{"id", "wave"}, {"type", "Sine"}, {"params", {{"amplitude", 2.0}, {"frequency", 6.283185307179586}}}};
-  info.create = [](const Params& p) { return std::make_unique<Sine>(p); };
-  registry.add(std::move(info));
-}
-
 }  // namespace superblock::stdblocks

@@ -1,18 +1,33 @@
 // Step: y = before for t < time, after for t >= time.
-#include "block_util.hpp"
-#include "std_blocks.hpp"
+#include "superblock/sdk.hpp"
 
 namespace superblock::stdblocks {
 namespace {
 
 class Step final : public Block, public Memoryless {
  public:
-  explicit Step(const Params& p) : time_(p.scalar("time")) {
-    const int n = std::max(1, commonLength(p, {"before", "after"}));
-    before_ = broadcast(p.vector("before"), n);
-    after_ = broadcast(p.vector("after"), n);
-    addOutput("y", n);
+  static auto declare() {
+    return Declaration<Step>("Step", "sources",
+                             "A step from `before` to `after` at t = `time`. before and after are scalars or "
+                             "vectors of one length (a scalar is repeated). "
+                             "Continuous unless a sample_time is given. The output changes at major steps only "
+                             "(held through the solver stages), so a `time` on the base-step grid switches "
+                             "exactly; off the grid the switch happens at the next major step.")
+        .param("time", &Step::time_, 1.0, "switching time").unit("s")
+        .param("before", &Step::before_, 0.0, "output for t < time (scalar or per element)")
+        .param("after", &Step::after_, 1.0, "output for t >= time (scalar or per element)")
+        .output("y", "before, then after").width("length of before/after", [](const Step& b) { return b.before_.size(); })
+        .feedthrough(none)
+        .sampleTime(SampleTimeRule::Source)
+        .example(R"({"id": "cmd", "params": {"time": 0.5, "after": 2.0}})");
   }
+
+  void setup(const Params& p) {
+    const int n = std::max(1, commonLength(p, {"before", "after"}));
+    before_ = broadcast(before_, n);
+    after_ = broadcast(after_, n);
+  }
+
   // Evaluated at major steps only and held through the solver stages, so that a step on the grid
   // switches exactly between two steps instead of leaking into the stages of the step before it.
   void output(const StepContext& ctx) override {
@@ -20,33 +35,10 @@ class Step final : public Block, public Memoryless {
   }
 
  private:
-  double time_;
+  double time_ = 1.0;
   Eigen::VectorXd before_, after_;
 };
+SUPERBLOCK_BLOCK(Step);
 
 }  // namespace
-
-void registerStep(Registry& registry) {
-  BlockTypeInfo info;
-  info.type = "Step";
-  info.category = "sources";
-  info.doc = "A step from `before` to `after` at t = `time`. before and after are scalars or "
-             "vectors of one length (a scalar is repeated); the output width is that length. "
-             "Continuous unless a sample_time is given. The output changes at major steps only (held "
-             "through the solver stages), so a `time` on the base-step grid switches exactly; off "
-             "the grid the switch happens at the next major step.";
-  info.params = {
-      param("time", ParamKind::Scalar, 1.0, "s", "switching time"),
-      param("before", ParamKind::Vector, 0.0, "", "output for t < time (scalar or per element)"),
-      param("after", ParamKind::Vector, 1.0, "", "output for t >= time (scalar or per element)"),
-  };
-  info.outputs = {{"y", -1, "before, then after (width = length of before/after)"}};
-  info.sample_time = SampleTimeRule::Source;
-  info.feedthrough = "none (no inputs)";
-  info.states = "none";
-  info.example = {{"id", "cmd"}, {"type", "Step"}, {"params", {{"time", 0.5}, {"after", 2.0}}}};
-  info.create = [](const Params& p) { return std::make_unique<Step>(p); };
-  registry.add(std::move(info));
-}
-
 }  // namespace superblock::stdblocks

@@ -2,24 +2,46 @@
 #include <cmath>
 #include <random>
 
-#include "block_util.hpp"
-#include "std_blocks.hpp"
+#include "superblock/sdk.hpp"
 
 namespace superblock::stdblocks {
 namespace {
 
 class WhiteNoise final : public Block {
  public:
-  explicit WhiteNoise(const Params& p) : seed_(p.integer("seed")) {
+  static auto declare() {
+    return Declaration<WhiteNoise>(
+               "WhiteNoise", "sources",
+               "Discrete Gaussian white noise: at every sample hit each element is an independent "
+               "N(mean, stddev^2) sample, held until the next hit. The generator is a "
+               "std::mt19937_64 seeded with `seed`, or, when seed is -1, with the stream seed that the "
+               "engine derives from the run seed and the block path (so runs are reproducible and "
+               "blocks are independent).")
+        .param("stddev", &WhiteNoise::stddev_, 1.0, "standard deviation, >= 0 (scalar or per element)")
+        .param("mean", &WhiteNoise::mean_, 0.0, "mean (scalar or per element)")
+        .param("seed", &WhiteNoise::seed_, -1, "generator seed >= 0; -1 derives it from the run seed and the block path")
+        .output("y", "the noise sample of the current hit")
+        .width("common length of stddev and mean", [](const WhiteNoise& b) { return b.mean_.size(); })
+        .feedthrough(none)
+        .metric("samples", &WhiteNoise::samples_, "number of samples drawn at hits")
+        .metric("sample_mean", "per element, mean of the samples output", [](const WhiteNoise& b) { return b.sampleMean(); })
+        .when("samples > 0", &WhiteNoise::sampled)
+        .metric("sample_stddev", "per element, sample standard deviation of the samples output",
+                [](const WhiteNoise& b) { return b.sampleStddev(); })
+        .when("samples > 0", &WhiteNoise::sampled)
+        .sampleTime(SampleTimeRule::Discrete)
+        .example(R"({"id": "gust", "sample_time": 0.01, "params": {"stddev": 0.5, "seed": 42}})");
+  }
+
+  void setup(const Params& p) {
     const int n = std::max(1, commonLength(p, {"stddev", "mean"}));
-    stddev_ = broadcast(p.vector("stddev"), n);
-    mean_ = broadcast(p.vector("mean"), n);
+    stddev_ = broadcast(stddev_, n);
+    mean_ = broadcast(mean_, n);
     for (int i = 0; i < n; ++i)
       if (!(stddev_(i) >= 0.0))
         p.fail("stddev", "stddev" + (n > 1 ? "[" + std::to_string(i) + "]" : std::string()) + " is " +
                              num(stddev_(i)) + "; a standard deviation must be >= 0");
     if (seed_ < -1) p.fail("seed", "seed is " + std::to_string(seed_) + "; give a seed >= 0, or -1 to derive it from the run seed and the block path");
-    addOutput("y", n);
   }
 
   void initialize(const InitContext& ctx) override {
@@ -43,22 +65,6 @@ class WhiteNoise final : public Block {
     draw();
   }
 
-  nlohmann::json metrics() const override {
-    nlohmann::json m = {{"samples", samples_}};
-    if (samples_ > 0) {
-      const double n = static_cast<double>(samples_);
-      nlohmann::json mean = nlohmann::json::array(), sd = nlohmann::json::array();
-      for (Eigen::Index i = 0; i < sum_.size(); ++i) {
-        const double mu = sum_(i) / n;
-        mean.push_back(mu);
-        sd.push_back(samples_ > 1 ? std::sqrt(std::max(0.0, (sum_sq_(i) - n * mu * mu) / (n - 1))) : 0.0);
-      }
-      m["sample_mean"] = mean;
-      m["sample_stddev"] = sd;
-    }
-    return m;
-  }
-
  private:
   // With every stddev 0 (noise off) and no mean -0, mean + 0 * n is mean + 0.0 for every draw n
   // (+0 + -0 is +0), so nothing is drawn: the same values, and no other block reads the stream.
@@ -69,41 +75,32 @@ class WhiteNoise final : public Block {
     }
     for (Eigen::Index i = 0; i < value_.size(); ++i) value_(i) = mean_(i) + stddev_(i) * normal_(rng_);
   }
-  bool silent_ = false;
 
-  long seed_;
+  static bool sampled(const WhiteNoise& b) { return b.samples_ > 0; }
+  double mean(Eigen::Index i) const { return sum_(i) / static_cast<double>(samples_); }
+  nlohmann::json sampleMean() const {
+    nlohmann::json out = nlohmann::json::array();
+    for (Eigen::Index i = 0; i < sum_.size(); ++i) out.push_back(mean(i));
+    return out;
+  }
+  nlohmann::json sampleStddev() const {
+    const double n = static_cast<double>(samples_);
+    nlohmann::json out = nlohmann::json::array();
+    for (Eigen::Index i = 0; i < sum_.size(); ++i) {
+      const double mu = mean(i);
+      out.push_back(samples_ > 1 ? std::sqrt(std::max(0.0, (sum_sq_(i) - n * mu * mu) / (n - 1))) : 0.0);
+    }
+    return out;
+  }
+
+  bool silent_ = false;
+  long seed_ = -1;
   Eigen::VectorXd stddev_, mean_, value_, sum_, sum_sq_;
   std::mt19937_64 rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};
   long samples_ = 0;
 };
+SUPERBLOCK_BLOCK(WhiteNoise);
 
 }  // namespace
-
-void registerWhiteNoise(Registry& registry) {
-  BlockTypeInfo info;
-  info.type = "WhiteNoise";
-  info.category = "sources";
-  info.doc = "Discrete Gaussian white noise: at every sample hit each element is an independent "
-             "N(mean, stddev^2) sample, held until the next hit. The generator is a "
-             "std::mt19937_64 seeded with `seed`, or, when seed is -1, with the stream seed that the "
-             "engine derives from the run seed and the block path (so runs are reproducible and "
-             "blocks are independent). Width = common length of stddev and mean.";
-  info.params = {
-      param("stddev", ParamKind::Vector, 1.0, "", "standard deviation, >= 0 (scalar or per element)"),
-      param("mean", ParamKind::Vector, 0.0, "", "mean (scalar or per element)"),
-      param("seed", ParamKind::Integer, -1, "", "generator seed >= 0; -1 derives it from the run seed and the block path"),
-  };
-  info.outputs = {{"y", -1, "the noise sample of the current hit"}};
-  info.sample_time = SampleTimeRule::Discrete;
-  info.feedthrough = "none (no inputs)";
-  info.states = "none (generator state is internal)";
-  info.metrics = {{"samples", "number of samples drawn at hits"},
-                  {"sample_mean", "per element, mean of the samples output"},
-                  {"sample_stddev", "per element, sample standard deviation of the samples output"}};
-  info.example = {{"id", "gust"}, {"type", "WhiteNoise"}, {"sample_time", 0.01}, {"params", {{"stddev", 0.5}, {"seed", 42}}}};
-  info.create = [](const Params& p) { return std::make_unique<WhiteNoise>(p); };
-  registry.add(std::move(info));
-}
-
 }  // namespace superblock::stdblocks
