@@ -1,5 +1,6 @@
-// The block type metadata of the std plugin: complete documentation, and an example that loads
-// and constructs, with the ports the documentation lists.
+// The block type metadata of the std plugin, derived from each type's declaration: complete
+// documentation, an example that loads and constructs with the ports the documentation lists, and
+// feedthrough, states and fixed widths that say what the instances do.
 #include <algorithm>
 
 #include "blocks_support.hpp"
@@ -12,6 +13,13 @@ std::vector<std::string> stdTypes() {
   for (const auto& t : registry().types())
     if (registry().pluginOf(t) == "std") out.push_back(t);
   return out;
+}
+
+// The block of a diagram whose only block is `block`, created by its type's factory.
+std::unique_ptr<superblock::Block> create(const json& block) {
+  const json doc = {{"format", "superblock/1"}, {"blocks", json::array({block})}};
+  const superblock::DiagramNode d = superblock::loadDiagram(doc, "example.json", registry());
+  return registry().find(block.at("type").get<std::string>())->create(d.blocks.at(0).params);
 }
 
 TEST(Metadata, TheDeclaredBlockListIsWhatIsRegistered) {
@@ -32,42 +40,104 @@ TEST(Metadata, EveryTypeIsDocumentedAndItsExampleBuilds) {
     EXPECT_GT(info.doc.size(), 40u);
     EXPECT_FALSE(info.feedthrough.empty());
     EXPECT_FALSE(info.states.empty());
+    ASSERT_NE(info.rules, nullptr);
     for (const auto& p : info.params) EXPECT_FALSE(p.doc.empty()) << p.name;
     for (const auto& m : info.metrics) EXPECT_FALSE(m.doc.empty()) << m.name;
+    for (const auto& p : info.inputs) EXPECT_FALSE(p.doc.empty()) << p.name;
+    for (const auto& p : info.outputs) EXPECT_FALSE(p.doc.empty()) << p.name;
     ASSERT_TRUE(info.example.is_object());
     EXPECT_EQ(info.example.value("type", ""), type);
     // The example as the only block of a diagram: it loads, and its factory accepts it.
-    const json doc = {{"format", "superblock/1"}, {"blocks", json::array({info.example})}};
-    superblock::DiagramNode d;
+    std::unique_ptr<superblock::Block> block;
     try {
-      d = superblock::loadDiagram(doc, "example.json", registry());
+      block = create(info.example);
     } catch (const superblock::Error& e) {
       ADD_FAILURE() << e.what();
       continue;
     }
-    std::unique_ptr<superblock::Block> block = info.create(d.blocks.at(0).params);
     ASSERT_NE(block, nullptr);
-    // Fixed ports are named as documented; variadic ones ("u1..un") are numbered from 1.
-    const auto names = [](const std::vector<superblock::PortSpec>& ports) {
-      std::vector<std::string> out;
-      for (const auto& p : ports) out.push_back(p.name);
-      return out;
-    };
-    const auto expected = [](const std::vector<superblock::PortSpec>& doc_ports, std::size_t n) {
-      std::vector<std::string> out;
-      for (const auto& p : doc_ports) {
-        const auto dots = p.name.find("..");
+    EXPECT_EQ(block->typeRules(), info.rules.get());
+    // Fixed ports are named as documented, with the documented fixed width; variadic ones
+    // ("u1..un") are numbered from 1.
+    const auto check = [](const std::vector<superblock::PortSpec>& ports, const std::vector<superblock::PortDoc>& docs) {
+      std::vector<std::string> names, expected;
+      for (const auto& p : ports) names.push_back(p.name);
+      std::size_t at = 0;
+      for (const auto& d : docs) {
+        const auto dots = d.name.find("..");
         if (dots == std::string::npos) {
-          out.push_back(p.name);
+          expected.push_back(d.name);
+          if (at < ports.size()) EXPECT_EQ(ports[at].width, d.width) << d.name;
+          ++at;
           continue;
         }
-        for (std::size_t k = 1; out.size() < n; ++k) out.push_back(p.name.substr(0, dots - 1) + std::to_string(k));
+        for (std::size_t k = 1; expected.size() < ports.size(); ++k, ++at)
+          expected.push_back(d.name.substr(0, dots - 1) + std::to_string(k));
       }
-      return out;
+      EXPECT_EQ(names, expected);
     };
-    EXPECT_EQ(names(block->inputs()), expected(info.inputs, block->inputs().size()));
-    EXPECT_EQ(names(block->outputs()), expected(info.outputs, block->outputs().size()));
+    check(block->inputs(), info.inputs);
+    check(block->outputs(), info.outputs);
   }
+}
+
+// The documented feedthrough and states, derived from the declarations, for the kinds of rule.
+TEST(Metadata, FeedthroughAndStatesAreDerivedFromTheDeclarations) {
+  const auto expectDoc = [](const std::string& type, const std::string& feedthrough, const std::string& states) {
+    const superblock::BlockTypeInfo& info = *registry().find(type);
+    EXPECT_EQ(info.feedthrough, feedthrough) << type;
+    EXPECT_EQ(info.states, states) << type;
+  };
+  expectDoc("Constant", "none", "none");
+  expectDoc("Terminator", "none", "none");
+  expectDoc("Switch", "every output from every input", "none");
+  expectDoc("Mux", "y from every u1..un", "none");
+  expectDoc("Demux", "every y1..yn from u", "none");
+  expectDoc("StateSpace", "y from u when D != 0", "continuous: n = rows of A");
+  expectDoc("TransferFunction", "y from u when deg num = deg den", "continuous: n = deg den");
+  expectDoc("DiscreteStateSpace", "y from u when D != 0", "discrete: n = rows of A");
+  expectDoc("UnitDelay", "none", "discrete: one per element");
+  const superblock::BlockTypeInfo& tf = *registry().find("TransferFunction");
+  ASSERT_EQ(tf.inputs.size(), 1u);
+  EXPECT_EQ(tf.inputs[0].width, 1);
+  const superblock::BlockTypeInfo& noise = *registry().find("WhiteNoise");
+  ASSERT_EQ(noise.metrics.size(), 3u);
+  EXPECT_EQ(noise.metrics[0].when, "");
+  EXPECT_EQ(noise.metrics[1].when, "samples > 0");
+}
+
+// ... and the instances answer as documented: the conditions are evaluated on the instance.
+TEST(Metadata, InstancesFeedThroughAndHaveStatesAsDeclared) {
+  const auto block = [](const std::string& type, const json& params) {
+    return create({{"id", "b"}, {"type", type}, {"params", params}});
+  };
+  const json A = json::parse("[[0, 1], [-2, -3]]"), B = json::parse("[[0], [1]]"), C = json::parse("[[1, 0]]");
+  auto ss = block("StateSpace", {{"A", A}, {"B", B}, {"C", C}});
+  EXPECT_FALSE(ss->feedthrough(0, 0));
+  EXPECT_EQ(ss->continuousStates(), 2);
+  EXPECT_EQ(ss->discreteStates(), 0);
+  EXPECT_TRUE(block("StateSpace", {{"A", A}, {"B", B}, {"C", C}, {"D", 0.5}})->feedthrough(0, 0));
+  auto dss = block("DiscreteStateSpace", {{"A", A}, {"B", B}, {"C", C}, {"D", 0.5}});
+  EXPECT_TRUE(dss->feedthrough(0, 0));
+  EXPECT_EQ(dss->discreteStates(), 2);
+  EXPECT_EQ(dss->continuousStates(), 0);
+  auto strict = block("TransferFunction", {{"num", {1.0}}, {"den", {1.0, 2.0, 3.0}}});
+  EXPECT_FALSE(strict->feedthrough(0, 0));
+  EXPECT_EQ(strict->continuousStates(), 2);
+  auto biproper = block("TransferFunction", {{"num", {1.0, 0.0}}, {"den", {2.0, 1.0}}});
+  EXPECT_TRUE(biproper->feedthrough(0, 0));
+  EXPECT_EQ(biproper->continuousStates(), 1);
+  auto gain = block("TransferFunction", {{"num", {3.0}}, {"den", {2.0}}});
+  EXPECT_TRUE(gain->feedthrough(0, 0));
+  EXPECT_EQ(gain->continuousStates(), 0);
+  auto sw = block("Switch", json::object());
+  for (int i = 0; i < 3; ++i) EXPECT_TRUE(sw->feedthrough(i, 0)) << i;
+  auto demux = block("Demux", {{"widths", {1, 2, -1}}});
+  ASSERT_EQ(demux->outputs().size(), 3u);
+  for (int j = 0; j < 3; ++j) EXPECT_TRUE(demux->feedthrough(0, j)) << j;
+  EXPECT_FALSE(block("UnitDelay", json::object())->feedthrough(0, 0));
+  EXPECT_FALSE(block("Integrator", json::object())->feedthrough(0, 0));
+  EXPECT_TRUE(block("Saturation", {{"lower", -1}, {"upper", 1}})->feedthrough(0, 0));
 }
 
 }  // namespace

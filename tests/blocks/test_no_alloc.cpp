@@ -49,7 +49,8 @@ struct Counting {
 };
 
 // Every block type of the std plugin, in one diagram with vector signals, limits that engage,
-// table segments that are crossed and several rates.
+// table segments that are crossed and several rates; StateSpace and TransferFunction of sizes that
+// step by their kernels (first order, n = 2) and by Eigen's dynamic products (m = 3, a pure gain).
 json everyBlock(const std::filesystem::path& csv) {
   json blocks = json::parse(R"([
     {"id": "c", "type": "Constant", "params": {"value": [1, 2, 3]}},
@@ -67,6 +68,9 @@ json everyBlock(const std::filesystem::path& csv) {
     {"id": "int", "type": "Integrator", "params": {"lower": -0.1, "upper": 0.2}},
     {"id": "ss", "type": "StateSpace", "params": {"A": [[0, 1], [-16, -5.6]], "B": [[0, 0], [16, 1]], "C": [[1, 0]], "D": [[0, 1]]}},
     {"id": "tf", "type": "TransferFunction", "params": {"num": [1, 2], "den": [1, 3, 2]}},
+    {"id": "ssdyn", "type": "StateSpace", "params": {"A": [[-1]], "B": [[1, 1, 1]], "C": [[1]], "D": [[0, 0, 1]]}},
+    {"id": "tf1", "type": "TransferFunction", "params": {"num": [1, 0], "den": [1, 4]}},
+    {"id": "tfk", "type": "TransferFunction", "params": {"num": [3], "den": [2]}},
     {"id": "dss", "type": "DiscreteStateSpace", "sample_time": 0.02, "params": {"A": [[0.9, 0.1], [0, 0.8]], "B": [[1], [1]], "C": [[1, 1]], "D": 0.5}},
     {"id": "ud", "type": "UnitDelay", "sample_time": [0.05, 0.01]},
     {"id": "zoh", "type": "ZeroOrderHold", "sample_time": 0.03},
@@ -85,9 +89,10 @@ json everyBlock(const std::filesystem::path& csv) {
     ["demux.y1", "int.u"], ["tab.y", "ss.u"], ["w.y", "tf.u"], ["tf.y", "dss.u"],
     ["sum.y", "ud.u"], ["ud.y", "zoh.u"], ["zoh.y", "sat.u"], ["sat.y", "rl.u"],
     ["rl.y", "sw.u1"], ["tabh.y", "sw.control"], ["c.y", "sw.u2"],
+    ["c.y", "ssdyn.u"], ["w.y", "tf1.u"], ["tf1.y", "tfk.u"],
     ["sw.y", "term.u"]
   ])");
-  return diagram(blocks, conns, json::array({"int.y", "ss.y", "dss.y", "sw.y", "demux.y2"}), 1.0, 1e-3);
+  return diagram(blocks, conns, json::array({"int.y", "ss.y", "dss.y", "sw.y", "demux.y2", "ssdyn.y", "tfk.y"}), 1.0, 1e-3);
 }
 
 TEST(NoAlloc, CounterSeesAllocationsInsideThePlugin) {
@@ -134,6 +139,12 @@ TEST(NoAlloc, EveryStandardBlockStepsWithoutAllocating) {
   const int sig = m->findSignal("st.y");
   ASSERT_GE(sig, 0);
   EXPECT_EQ(m->signalValue(sig)(1), -1.0);
+  // ... and both ways of a TransferFunction: the pure gain (Eigen's product) scales the first order (a kernel).
+  const int tf1 = m->findSignal("tf1.y"), tfk = m->findSignal("tfk.y");
+  ASSERT_GE(tf1, 0);
+  ASSERT_GE(tfk, 0);
+  EXPECT_NE(m->signalValue(tf1)(0), 0.0);
+  EXPECT_EQ(m->signalValue(tfk)(0), 1.5 * m->signalValue(tf1)(0));
 }
 
 }  // namespace
