@@ -151,6 +151,9 @@ TEST(Errors, OtherPortSignatures) {
   // StateSpace input of the wrong width names B.
   expectWidthError(fed(constant(json::parse("[1, 2]")), blockOf("StateSpace", {{"A", -1}, {"B", 1}, {"C", 1}})),
                    {"input 'u'", "B is 1x1"});
+  // A TransferFunction has scalar ports (the declared widths, whatever its realisation).
+  expectWidthError(fed(constant(json::parse("[1, 2]")), blockOf("TransferFunction", {{"num", 1}, {"den", json::parse("[1, 2, 3]")}})),
+                   {"input 'u' is fed a signal of width 2 but needs width 1: 'u' is a scalar"});
   // A written scalar x0 makes a scalar delay.
   expectWidthError(fed(constant(json::parse("[1, 2]")), blockOf("UnitDelay", {{"x0", 0}})), {"input 'u'", "x0 has 1 element"});
   // Switch control must be a scalar; u1 and u2 must agree.
@@ -160,7 +163,9 @@ TEST(Errors, OtherPortSignatures) {
       {"id": "b", "type": "Switch"}])"),
       json::parse(R"([["v2.y", "b.u1"], ["v2.y", "b.control"], ["v2.y", "b.u2"]])"), json::array(), 1.0, 0.1);
   const Error e = expectError([&] { build(doc); }, ErrorCode::Width);
-  EXPECT_NE(e.message().find("control"), std::string::npos) << e.what();
+  EXPECT_NE(e.message().find("input 'control' is fed a signal of width 2 but needs width 1: 'control' is a scalar"),
+            std::string::npos)
+      << e.what();
   doc["connections"] = json::parse(R"([["v2.y", "b.u1"], ["v2.y", "b.control"], ["v3.y", "b.u2"]])");
   doc["blocks"][0]["params"]["value"] = 1;
   doc["connections"] = json::parse(R"([["v3.y", "b.u1"], ["v2.y", "b.control"], ["v2.y", "b.u2"]])");
