@@ -1,10 +1,9 @@
 # The standard block library, itself a plugin loaded through the same interface as users' plugins.
-# WIP (SDK conversion): the converted sources; back to a GLOB when all are.
-set(SUPERBLOCK_STD_SOURCES gain.cpp sum.cpp integrator.cpp)
+file(GLOB SUPERBLOCK_STD_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 if(SUPERBLOCK_STD_SOURCES)
   superblock_add_plugin(superblock_std NAME std VERSION 0.1.0
     DESCRIPTION "Standard block library: sources, math, routing, continuous and discrete linear systems, nonlinearities"
     SOURCES ${SUPERBLOCK_STD_SOURCES}
-    KERNELS kernels/math.hpp kernels/continuous.hpp)
+    KERNELS kernels/math.hpp kernels/continuous.hpp kernels/nonlinear.hpp kernels/routing.hpp kernels/sources.hpp)
   install(TARGETS superblock_std LIBRARY DESTINATION ${SUPERBLOCK_PLUGIN_INSTALL_DIR})
 endif()
