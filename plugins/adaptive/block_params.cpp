@@ -1,6 +1,6 @@
-#include <string>
+#include "block_params.hpp"
 
-#include "adaptive_plugin.hpp"
+#include <string>
 
 namespace adaptive_blocks {
 
@@ -31,5 +31,12 @@ nlohmann::json vectorJson(const Eigen::VectorXd& v) {
 }
 
 nlohmann::json tableA2B1() { return {.00206579, .00365134, -.3178785, -.0992575}; }
+
+Eigen::MatrixXd squareRowMajor(const superblock::Params& p, const char* name, const Eigen::VectorXd& values, int m,
+                               const std::string& what) {
+  if (values.size() != m * m)
+    p.fail(name, "has " + std::to_string(values.size()) + " values; expected " + std::to_string(m * m) + " (" + what + ")");
+  return Eigen::Map<const Eigen::Matrix<double, -1, -1, Eigen::RowMajor>>(values.data(), m, m);
+}
 
 }  // namespace adaptive_blocks
