@@ -262,6 +262,38 @@ TEST(AdaptiveBlocks, ErrorsNameTheParameterOrPort) {
   EXPECT_NE(msg.find("singular"), std::string::npos) << msg;
 }
 
+// ADAPT's y has one width rule, declared once: m = the rows of C (3 here), in the docs and on the
+// instance; a y of another width is an error that gives the rule.
+TEST(AdaptiveBlocks, HagglundOutputWidthRuleIsTheRowsOfC) {
+  const superblock::BlockTypeInfo* info = registry().find("Hagglund");
+  ASSERT_NE(info, nullptr);
+  ASSERT_EQ(info->inputs.at(1).name, "y");
+  EXPECT_EQ(info->inputs[1].width_rule, "m, the outputs (rows of C)");
+  auto doc = [](int y_width) {
+    json d = adaptWithDelays(5, {{"C", json::parse("[[1, 0, -1, 0], [0, 0, 0, 1], [0, 1, 0, 0]]")},
+                                 {"H0", {1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0}}});
+    json& b = d["blocks"];  // u, y, A, B, ud, yd, adapt
+    b[0]["params"]["value"] = {0.1, 0.2, 0.3};
+    b[1]["params"]["value"] = {0.0, 0.0, 0.0};
+    b[3]["params"]["value"] = json(std::vector<double>(12, 1.0));  // B: 4 x 3
+    b[4]["params"]["widths"] = b[5]["params"]["widths"] = json(std::vector<int>(5, 3));
+    b.push_back({{"id", "yk"}, {"type", "Constant"}, {"params", {{"value", json(std::vector<double>(y_width, 0.0))}}}});
+    for (auto& c : d["connections"])
+      if (c[1] == "adapt.y") c[0] = "yk.y";
+    return d;
+  };
+  const superblock::DiagramNode d = superblock::loadDiagram(doc(3), thesisFile("widths.json"), registry());
+  const auto model = superblock::compile(d, registry());
+  const superblock::Block& adapt = *model->blocks().at(model->findBlock("adapt")).block;
+  EXPECT_EQ(adapt.inputWidth(1), 3);
+  EXPECT_EQ(adapt.outputWidth(0), 9);  // H, m x m
+  EXPECT_EQ(adapt.outputWidth(3), 9);  // P_diag, b1 mode: m x m parameters
+  const std::string msg = failure(doc(2));
+  EXPECT_NE(msg.find("input 'y' is fed a signal of width 2 but needs width 3: the width of 'y' is m, the outputs (rows of C) (3)"),
+            std::string::npos)
+      << msg;
+}
+
 TEST(AdaptiveBlocks, MetadataIsComplete) {
   for (const char* type : {"PorterPI", "Hagglund", "PerformanceIndex"}) {
     const superblock::BlockTypeInfo* info = registry().find(type);
