@@ -83,8 +83,11 @@ class SuperblockPlugin_@target@ final : public QObject, public superblock::Block
   endif()
   # Installed plugins live in <libdir>/superblock/plugins and find libsuperblock two levels up.
   set_target_properties(${target} PROPERTIES AUTOMOC ON PREFIX "lib" INSTALL_RPATH "$ORIGIN/../..")
-  # moc embeds the metadata file; make edits to it rebuild the plugin.
+  # moc embeds the metadata file; make edits to it rebuild the plugin: moc runs again, and the
+  # object that includes its output is compiled again in the same build (ninja learns of the
+  # .moc only from the object's depfile, a build too late: the plugin kept its old block list).
   set_property(TARGET ${target} APPEND PROPERTY AUTOMOC_DEPEND_FILTERS "Q_PLUGIN_METADATA" "FILE \"([^\"]+)\"")
+  set_source_files_properties("${gen}.cpp" PROPERTIES OBJECT_DEPENDS "${gen}.json")
   target_include_directories(${target} PRIVATE "${CMAKE_CURRENT_BINARY_DIR}")
   if(TARGET superblock_core)
     target_link_libraries(${target} PRIVATE superblock_core)
