@@ -7,19 +7,24 @@ target_include_directories(superblock_bench_fused PUBLIC ${CMAKE_CURRENT_SOURCE_
 target_link_libraries(superblock_bench_fused PUBLIC superblock_adaptive_kernels Eigen3::Eigen
   nlohmann_json::nlohmann_json PRIVATE Boost::headers)
 
-# Plugin loading, diagram paths and the generated chains.
+# Plugin loading (the test kit's registry), diagram paths and the generated chains.
 add_library(superblock_bench_support STATIC support/bench_support.cpp)
 target_include_directories(superblock_bench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_include_directories(superblock_bench_support PRIVATE "${PROJECT_SOURCE_DIR}/tests/support")  # build_registry.hpp
-target_link_libraries(superblock_bench_support PUBLIC superblock_core)
-target_compile_definitions(superblock_bench_support PRIVATE
-  SUPERBLOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  SUPERBLOCK_PLUGIN_DIR="${SUPERBLOCK_PLUGIN_OUTPUT_DIR}")
+target_link_libraries(superblock_bench_support PUBLIC superblock_core PRIVATE superblock_testing)
+target_compile_definitions(superblock_bench_support PRIVATE SUPERBLOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# WIP (SDK conversion): plugins not yet converted are skipped, as in tests/CMakeLists.txt.
+set(_bench_plugins "")
+foreach(p superblock_std superblock_aero superblock_adaptive)
+  if(TARGET ${p})
+    list(APPEND _bench_plugins ${p})
+  endif()
+endforeach()
 
 function(superblock_add_bench name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE superblock_bench_support benchmark::benchmark)
-  add_dependencies(${name} superblock_std superblock_aero superblock_adaptive)
+  add_dependencies(${name} ${_bench_plugins})
 endfunction()
 
 superblock_add_bench(bench_engine_overhead engine_overhead.cpp)
@@ -39,7 +44,7 @@ if(NOT SUPERBLOCK_BENCH_MPIRUN)
 endif()
 add_executable(bench_sweep sweep.cpp)
 target_link_libraries(bench_sweep PRIVATE benchmark::benchmark Qt6::Core)
-add_dependencies(bench_sweep superblock superblock_std superblock_aero superblock_adaptive)
+add_dependencies(bench_sweep superblock ${_bench_plugins})
 # MPI's own launch cost, measured beside the sweep (MPI_Init and MPI_Finalize, nothing else).
 find_package(MPI COMPONENTS CXX QUIET)
 set(SUPERBLOCK_BENCH_MPI_BARE "")

@@ -45,6 +45,9 @@ set_target_properties(superblock_mat PROPERTIES PREFIX "lib" OUTPUT_NAME superbl
   INSTALL_RPATH "$ORIGIN/..")
 install(TARGETS superblock_mat LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/superblock)
 
+# The test kit for plugin authors (superblock/testing.hpp), installed as Superblock::testing.
+add_subdirectory(testing)
+
 # The analysis tools (linearize, analyze): a separate library on top of the core.
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/analysis/CMakeLists.txt")
   add_subdirectory(analysis)

@@ -1,7 +1,8 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Helpers shared by several test areas (the heap-allocation counter).
+# Helpers shared by several test areas (the heap-allocation counter, the thesis tables); every
+# test links the test kit (superblock/testing.hpp, Superblock::testing).
 set(SUPERBLOCK_TEST_SUPPORT "${CMAKE_CURRENT_SOURCE_DIR}/support")
 
 # superblock_add_test(<name> SOURCES <src>... [LIBS <lib>...] [PLUGINS <target>...] [PROPERTIES <ctest props>...])
@@ -10,7 +11,7 @@ set(SUPERBLOCK_TEST_SUPPORT "${CMAKE_CURRENT_SOURCE_DIR}/support")
 function(superblock_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;PLUGINS;PROPERTIES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE superblock_core GTest::gtest GTest::gtest_main ${ARG_LIBS})
+  target_link_libraries(${name} PRIVATE superblock_core superblock_testing GTest::gtest GTest::gtest_main ${ARG_LIBS})
   target_include_directories(${name} PRIVATE "${SUPERBLOCK_TEST_SUPPORT}")
   target_compile_definitions(${name} PRIVATE
     SUPERBLOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -2,12 +2,11 @@
 
 #include <fstream>
 
-#include "build_registry.hpp"
-#include "superblock/host/plugin_loader.hpp"
+#include "superblock/testing.hpp"
 
 namespace superblock_bench {
 
-const superblock::Registry& registry() { return testsupport::buildRegistry(); }
+const superblock::Registry& registry() { return superblock::testing::registry(); }
 
 std::filesystem::path sourceDir() { return SUPERBLOCK_SOURCE_DIR; }
 std::filesystem::path thesisDir() { return sourceDir() / "diagrams" / "thesis"; }

@@ -14,7 +14,7 @@
 
 namespace superblock_bench {
 
-// std, aero and adaptive plugins of this build, loaded once.
+// The plugins of this build (std, aero, adaptive), loaded once: the test kit's registry.
 const superblock::Registry& registry();
 
 std::filesystem::path sourceDir();

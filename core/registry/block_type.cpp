@@ -39,6 +39,25 @@ std::string feedEnd(const std::string& name, const std::vector<detail::PortRule>
   detail::declarationError(type, "feedthrough names '" + name + "', which is not a declared port");
 }
 
+// sameWidthAs(name): a declared port, or a port of a variadic list (u1, u2, ...); ports the
+// instance names itself cannot be told.
+void checkSameWidth(const detail::TypeRules& r, const std::string& type) {
+  auto declared = [&r](const std::string& name) {
+    for (const auto* list : {&r.inputs, &r.outputs})
+      for (const detail::PortRule& p : *list) {
+        if (p.from || (!p.count && p.name == name)) return true;
+        if (p.count && name.size() > p.name.size() && name.starts_with(p.name) &&
+            name.find_first_not_of("0123456789", p.name.size()) == std::string::npos)
+          return true;
+      }
+    return false;
+  };
+  for (const auto* list : {&r.inputs, &r.outputs})
+    for (const detail::PortRule& p : *list)
+      if (!p.same_as.empty() && !declared(p.same_as))
+        detail::declarationError(type, "sameWidthAs names '" + p.same_as + "', which is not a declared port");
+}
+
 std::string feedthroughDoc(const detail::TypeRules& r, const std::string& type) {
   if (!r.feed_declared) return "every output from every input";
   if (r.feeds.empty()) return "none";
@@ -82,6 +101,7 @@ BlockTypeInfo describe(detail::DeclaredType d) {
   for (const detail::ParamRule& p : r.params) info.params.push_back(p.spec);
   info.inputs = portDocs(r.inputs);
   info.outputs = portDocs(r.outputs);
+  checkSameWidth(r, info.type);
   info.feedthrough = feedthroughDoc(r, info.type);
   info.states = statesDoc(r);
   for (const detail::MetricRule& m : r.metrics) info.metrics.push_back({m.name, m.doc, m.when_doc});

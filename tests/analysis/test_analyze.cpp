@@ -10,7 +10,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "analysis_fixture.hpp"
+#include "linear_models.hpp"
 #include "thesis_tables.hpp"
 
 namespace {

@@ -5,13 +5,13 @@
 
 #include <algorithm>
 
-#include "analysis_fixture.hpp"
+#include "linear_models.hpp"
 #include "superblock/host/analysis/lti.hpp"
 
 namespace {
 
 using analysis_test::linearize;
-using analysis_test::loadJson;
+using analysis_test::sbt::Diagram;
 using nlohmann::json;
 using superblock::Error;
 using superblock::ErrorCode;
@@ -69,7 +69,7 @@ void expectNear(const Eigen::MatrixXd& got, const Eigen::MatrixXd& want, double 
 
 TEST(Linearize, StateSpaceGivesBackItsMatrices) {
   const Plant p = threeStatePlant();
-  auto l = loadJson(stateSpaceDiagram(p));
+  auto l = Diagram::fromJson(stateSpaceDiagram(p));
   const auto lm = linearize(l);
   EXPECT_FALSE(lm.discrete);
   expectNear(lm.A, p.A, 1e-9, "A");
@@ -96,7 +96,7 @@ TEST(Linearize, BlockAloneAboutAnOperatingPointAfterSimulating) {
   const Plant p = threeStatePlant();
   json d = stateSpaceDiagram(p);
   d["blocks"][1]["params"]["x0"] = {1.0, -2.0, 0.5};
-  auto l = loadJson(d);
+  auto l = Diagram::fromJson(d);
   LinearizeOptions o;
   o.block = "ss";
   o.at = 0.5;
@@ -130,7 +130,7 @@ TEST(Linearize, SuperBlockAloneFromItsPortsAndSelectedPorts) {
               {{"id", "fb"}, {"type", "Gain"}, {"params", {{"K", -1.0}}}},
               {{"id", "y"}, {"type", "Outport"}}}},
             {"connections", json::array({conn("sub.w", "fb.u"), conn("fb.y", "sub.v"), conn("sub.w", "y.u")})}};
-  auto l = loadJson(d);
+  auto l = Diagram::fromJson(d);
   LinearizeOptions o;
   o.block = "sub";
   auto lm = linearize(l, o);
@@ -206,13 +206,13 @@ void expectHandComputedLoop(const superblock::analysis::LinearModel& lm) {
 }
 
 TEST(Linearize, SampledDataLoopMatchesC2dAndDiscretePi) {
-  auto l = loadJson(sampledLoop(0.0));
+  auto l = Diagram::fromJson(sampledLoop(0.0));
   expectHandComputedLoop(linearize(l));
 }
 
 TEST(Linearize, SampledDataFrameIsTheLargestPeriod) {
   // A sampler at T/2 on the measurement: the frame is still T and the map is the same.
-  auto l = loadJson(sampledLoop(0.005));
+  auto l = Diagram::fromJson(sampledLoop(0.005));
   expectHandComputedLoop(linearize(l));
   // And about a later sample hit (the loop is linear, the map does not change).
   LinearizeOptions o;
@@ -236,7 +236,7 @@ TEST(Linearize, PorterPiIntegralIsAStateOfTheThesisLoop) {
   M << Phi - Psi * K1 * C, Psi * K2, -T * C, Eigen::MatrixXd::Identity(2, 2);
   Bcl << Psi * K1, T * Eigen::MatrixXd::Identity(2, 2);
 
-  auto l = analysis_test::loadFile(analysis_test::thesisFile("appendix_d_root_locus.json"));
+  auto l = Diagram::fromFile(analysis_test::thesisFile("appendix_d_root_locus.json"));
   const auto lm = linearize(l);
   ASSERT_TRUE(lm.discrete);
   ASSERT_EQ(lm.states.size(), 6u);
@@ -251,7 +251,7 @@ TEST(Linearize, EstimatorMemoryIsHeldFrozenAndNamed) {
   // The adaptive closed loop of Figure 4-10: ADAPT's covariance, theta and fault detector, and
   // P-INDX's running integrals are not engine states. The map is the frozen-parameter one, and
   // the result says which blocks were frozen instead of silently leaving them out.
-  auto l = analysis_test::loadFile(analysis_test::thesisFile("closed_loop.json"));
+  auto l = Diagram::fromFile(analysis_test::thesisFile("closed_loop.json"));
   const auto lm = linearize(l);
   ASSERT_TRUE(lm.discrete);
   const auto has = [&](const std::string& prefix) {
@@ -268,7 +268,7 @@ TEST(Linearize, EstimatorMemoryIsHeldFrozenAndNamed) {
 
 TEST(Linearize, RatesWithoutACommonFrameAreAnError) {
   try {
-    auto l = loadJson(sampledLoop(0.003));
+    auto l = Diagram::fromJson(sampledLoop(0.003));
     linearize(l);
     FAIL() << "expected an Error";
   } catch (const Error& e) {
@@ -277,7 +277,7 @@ TEST(Linearize, RatesWithoutACommonFrameAreAnError) {
 }
 
 TEST(Linearize, BadRequestsAreClearErrors) {
-  auto l = loadJson(sampledLoop(0.0));
+  auto l = Diagram::fromJson(sampledLoop(0.0));
   LinearizeOptions o;
   o.block = "plnt";
   try {

@@ -22,12 +22,11 @@
 #include <fstream>
 #include <set>
 
-#include "analysis_fixture.hpp"
+#include "linear_models.hpp"
 
 namespace {
 
 using analysis_test::airframe;
-using analysis_test::loadFile;
 using analysis_test::thesisFile;
 using C = std::complex<double>;
 
@@ -49,9 +48,9 @@ std::string str(double v) {
 }
 
 superblock::analysis::LinearModel closedLoop(const Setting& s, double T) {
-  auto l = loadFile(thesisFile("appendix_d_root_locus.json"),
-                    {{"sigma1", str(s.sigma1)}, {"sigma2", str(s.sigma2)}, {"rho", str(s.rho)},
-                     {"T", str(T)}});
+  auto l = analysis_test::sbt::Diagram::fromFile(
+      thesisFile("appendix_d_root_locus.json"),
+      {.load = {.set = {{"sigma1", str(s.sigma1)}, {"sigma2", str(s.sigma2)}, {"rho", str(s.rho)}, {"T", str(T)}}}});
   return analysis_test::linearize(l);
 }
 

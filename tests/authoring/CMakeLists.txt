@@ -1,7 +1,7 @@
 # Authoring tools (issue 8): schema, fmt, draw, blocks --markdown, near-miss suggestions.
 superblock_add_test(test_authoring
   SOURCES test_schema.cpp test_fmt.cpp test_draw.cpp test_blocks_markdown.cpp test_near_miss.cpp
-          authoring_fixture.cpp ${PROJECT_SOURCE_DIR}/tests/cli/cli_helpers.cpp
+          ${PROJECT_SOURCE_DIR}/tests/cli/cli_helpers.cpp
   PLUGINS superblock superblock_std superblock_aero superblock_adaptive)
 target_include_directories(test_authoring PRIVATE "${PROJECT_SOURCE_DIR}/tests/cli")
 

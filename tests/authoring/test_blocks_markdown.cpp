@@ -1,7 +1,7 @@
 // `superblock blocks --markdown`: docs/blocks.md is generated from the block metadata.
 #include <gtest/gtest.h>
 
-#include "authoring_fixture.hpp"
+#include "shipped_diagrams.hpp"
 #include "cli_helpers.hpp"
 
 using namespace authoring_test;
@@ -9,12 +9,12 @@ using namespace authoring_test;
 TEST(BlocksMarkdown, CommittedReferenceIsCurrent) {
   const auto out = sbtest::superblock("blocks --markdown");
   ASSERT_EQ(out.exit_code, 0) << out.output;
-  EXPECT_TRUE(out.output == readFile(source("docs/blocks.md")))
+  EXPECT_TRUE(out.output == readText(source("docs/blocks.md")))
       << "docs/blocks.md is stale: run superblock blocks --markdown --out docs/blocks.md";
 }
 
 TEST(BlocksMarkdown, EveryTypeWithItsParametersPortsAndExample) {
-  const std::string md = readFile(source("docs/blocks.md"));
+  const std::string md = readText(source("docs/blocks.md"));
   for (const auto& type : registry().types()) {
     const auto at = md.find("\n### " + type + "\n");
     ASSERT_NE(at, std::string::npos) << type;

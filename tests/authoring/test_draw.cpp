@@ -4,7 +4,7 @@
 
 #include <regex>
 
-#include "authoring_fixture.hpp"
+#include "shipped_diagrams.hpp"
 #include "cli_helpers.hpp"
 #include "superblock/host/drawing.hpp"
 #include "superblock/host/engine.hpp"
@@ -139,10 +139,10 @@ TEST(Draw, CliWritesDotAndSvg) {
   sbtest::writeText(dir / "loop.json", kLoop);
   auto out = sbtest::superblock("draw " + (dir / "loop.json").string() + " --out " + (dir / "loop.dot").string());
   ASSERT_EQ(out.exit_code, 0) << out.output;
-  EXPECT_EQ(readFile(dir / "loop.dot"), superblock::drawDiagram(load(kLoop), registry()));
+  EXPECT_EQ(readText(dir / "loop.dot"), superblock::drawDiagram(load(kLoop), registry()));
   out = sbtest::superblock("draw " + (dir / "loop.json").string() + " --out " + (dir / "loop.svg").string());
   ASSERT_EQ(out.exit_code, 0) << out.output;
-  const std::string svg = readFile(dir / "loop.svg");
+  const std::string svg = readText(dir / "loop.svg");
   EXPECT_NE(svg.find("<svg"), std::string::npos);
   EXPECT_NE(svg.find("sum: Sum"), std::string::npos);  // the tooltip survives into the SVG
 }

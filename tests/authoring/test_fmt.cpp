@@ -3,7 +3,7 @@
 
 #include <algorithm>
 
-#include "authoring_fixture.hpp"
+#include "shipped_diagrams.hpp"
 #include "cli_helpers.hpp"
 #include "superblock/host/diagram_format.hpp"
 #include "superblock/sdk/error.hpp"
@@ -20,7 +20,7 @@ std::vector<std::filesystem::path> moreDiagrams() {
   std::vector<std::filesystem::path> out;
   for (const auto& e : std::filesystem::recursive_directory_iterator(source("tests/loader/data")))
     if (e.is_regular_file() && e.path().extension() == ".json" &&
-        !json::parse(readFile(e.path()), nullptr, false).is_discarded())
+        !json::parse(readText(e.path()), nullptr, false).is_discarded())
       out.push_back(e.path());
   return out;
 }
@@ -30,7 +30,7 @@ std::vector<std::filesystem::path> moreDiagrams() {
 TEST(Fmt, EveryShippedDiagramIsFormatted) {
   std::string files;
   for (const auto& d : shippedDiagrams()) {
-    EXPECT_EQ(fmt(readFile(d)), readFile(d)) << d << " is not formatted: superblock fmt --in-place " << d;
+    EXPECT_EQ(fmt(readText(d)), readText(d)) << d << " is not formatted: superblock fmt --in-place " << d;
     files += " " + d.string();
   }
   const auto out = sbtest::superblock("fmt --check" + files);
@@ -43,7 +43,7 @@ TEST(Fmt, PreservesTheValueAndIsIdempotent) {
   files.insert(files.end(), more.begin(), more.end());
   ASSERT_GT(files.size(), 30u);
   for (const auto& f : files) {
-    const std::string text = readFile(f);
+    const std::string text = readText(f);
     const std::string once = fmt(text);
     EXPECT_EQ(json::parse(once), json::parse(text)) << f;  // same value (keys compared unordered)
     EXPECT_EQ(fmt(once), once) << f;
@@ -105,11 +105,11 @@ TEST(Fmt, CheckAndInPlace) {
   auto out = sbtest::superblock("fmt --check " + file.string());
   EXPECT_EQ(out.exit_code, 1) << out.output;
   EXPECT_NE(out.output.find("messy.json: not formatted"), std::string::npos) << out.output;
-  EXPECT_EQ(readFile(file), messy);  // --check changes nothing
+  EXPECT_EQ(readText(file), messy);  // --check changes nothing
 
   out = sbtest::superblock("fmt --in-place " + file.string());
   EXPECT_EQ(out.exit_code, 0) << out.output;
-  EXPECT_EQ(json::parse(readFile(file)), json::parse(messy));
+  EXPECT_EQ(json::parse(readText(file)), json::parse(messy));
   out = sbtest::superblock("fmt --check " + file.string());
   EXPECT_EQ(out.exit_code, 0) << out.output;
   out = sbtest::superblock("check " + file.string());

@@ -2,7 +2,7 @@
 // choices and commands, regardless of letter case.
 #include <gtest/gtest.h>
 
-#include "authoring_fixture.hpp"
+#include "shipped_diagrams.hpp"
 #include "cli_helpers.hpp"
 #include "superblock/host/diagram.hpp"
 #include "superblock/host/engine.hpp"

@@ -4,7 +4,7 @@
 
 #include <set>
 
-#include "authoring_fixture.hpp"
+#include "shipped_diagrams.hpp"
 #include "cli_helpers.hpp"
 #include "superblock/host/schema.hpp"
 
@@ -12,13 +12,13 @@ using namespace authoring_test;
 using nlohmann::json;
 
 TEST(Schema, CommittedSchemaIsTheGeneratedOne) {
-  const json committed = json::parse(readFile(source("diagrams/superblock.schema.json")));
+  const json committed = json::parse(readText(source("diagrams/superblock.schema.json")));
   EXPECT_TRUE(superblock::diagramSchema(registry()) == committed)
       << "diagrams/superblock.schema.json is stale: run superblock schema --out diagrams/superblock.schema.json";
   // The CLI writes the same schema, byte for byte.
   const auto out = sbtest::superblock("schema");
   ASSERT_EQ(out.exit_code, 0) << out.output;
-  EXPECT_TRUE(out.output == readFile(source("diagrams/superblock.schema.json")));
+  EXPECT_TRUE(out.output == readText(source("diagrams/superblock.schema.json")));
 }
 
 TEST(Schema, EveryBlockTypeHasExactlyItsParameters) {
@@ -73,7 +73,7 @@ TEST(Schema, EveryShippedDiagramReferencesTheSchema) {
   ASSERT_GT(diagrams.size(), 25u);
   const auto schema = std::filesystem::canonical(source("diagrams/superblock.schema.json"));
   for (const auto& d : diagrams) {
-    const json doc = json::parse(readFile(d));
+    const json doc = json::parse(readText(d));
     ASSERT_TRUE(doc.contains("$schema")) << d;
     const std::filesystem::path ref = doc["$schema"].get<std::string>();
     EXPECT_TRUE(ref.is_relative()) << d;

@@ -1,5 +1,6 @@
-// Builds plugins/example out of tree against an installed Superblock (find_package(Superblock)) and
-// runs a diagram that uses its block through the installed binary.
+// Builds plugins/example out of tree against an installed Superblock (find_package(Superblock)),
+// with its own test (the test kit, Superblock::testing), runs that test, and runs a diagram that
+// uses its block through the installed binary.
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -16,10 +17,17 @@ TEST(OutOfTreePlugin, BuildsAgainstTheInstallTreeAndRuns) {
   ASSERT_EQ(install.exit_code, 0) << install.output;
 
   auto configure = sbtest::shell(cmake + " -S " + SUPERBLOCK_SOURCE_DIR + "/plugins/example -B " + build.string() +
-                                 " -DCMAKE_PREFIX_PATH=" + prefix.string() + " -DCMAKE_BUILD_TYPE=Release");
+                                 " -DCMAKE_PREFIX_PATH=" + prefix.string() + " -DCMAKE_BUILD_TYPE=Release" +
+                                 " -DSUPERBLOCK_EXAMPLE_TESTS=ON");
   ASSERT_EQ(configure.exit_code, 0) << configure.output;
   auto compile = sbtest::shell(cmake + " --build " + build.string() + " -j 2");
   ASSERT_EQ(compile.exit_code, 0) << compile.output;
+
+  // The plugin's own test, linked to the installed Superblock::testing: the analytic response,
+  // the parameter errors and the declaration-consistency check.
+  auto own = sbtest::shell((build / "test_first_order_lag").string());
+  ASSERT_EQ(own.exit_code, 0) << own.output;
+  EXPECT_NE(own.output.find("[  PASSED  ] 4 tests."), std::string::npos) << own.output;
 
   const auto out = dir / "run";
   auto run = sbtest::shell((prefix / "bin" / "superblock").string() + " run --plugin-path " + build.string() + " " +

@@ -15,12 +15,11 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "build_registry.hpp"
 #include "test_blocks.hpp"
 #include "superblock/host/diagram.hpp"
 #include "superblock/host/engine.hpp"
 #include "superblock/host/model.hpp"
-#include "superblock/host/plugin_loader.hpp"
+#include "superblock/testing.hpp"
 #include "accelerate/accelerate.hpp"  // core/: stepsItself()
 
 namespace {
@@ -30,7 +29,7 @@ using namespace superblock;
 
 namespace fs = std::filesystem;
 
-const Registry& registry() { return testsupport::buildRegistry(); }
+const Registry& registry() { return superblock::testing::registry(); }  // the build's plugins
 fs::path thesis() { return fs::path(SUPERBLOCK_SOURCE_DIR) / "diagrams" / "thesis"; }
 
 // Each test its own cache, so that "cached" means compiled by this test.
@@ -312,7 +311,11 @@ TEST_F(Accelerate, ThrowingCalledBlockNamedAsInterpreted) {
 // A block without states that throws in update() at t >= 0.3 (a Continuous one: every step).
 class UpdateThrower final : public Block {
  public:
-  explicit UpdateThrower(const Params&) { addOutput("y", 1); }
+  static auto declare() {
+    return Declaration<UpdateThrower>("UpdateThrower", "test", "throws in update() from t = 0.3")
+        .output("y", "1").width(1)
+        .sampleTime(SampleTimeRule::Continuous);
+  }
   void output(const StepContext&) override { out(0)(0) = 1.0; }
   void update(const StepContext& c) override {
     if (c.t >= 0.3 - 1e-12) throw Error(ErrorCode::BlockFailure, {}, "overheated in update");
@@ -322,15 +325,8 @@ class UpdateThrower final : public Block {
 // The std plugin's blocks and UpdateThrower.
 const Registry& stdAndThrower() {
   static Registry* r = [] {
-    auto* reg = new Registry();
-    loadPlugin(*reg, fs::path(SUPERBLOCK_PLUGIN_DIR) / "libsuperblock_std.so");
-    BlockTypeInfo info;
-    info.type = "UpdateThrower";
-    info.category = "test";
-    info.doc = "throws in update() from t = 0.3";
-    info.sample_time = SampleTimeRule::Continuous;
-    info.create = [](const Params& p) { return std::make_unique<UpdateThrower>(p); };
-    reg->add(std::move(info));
+    Registry* reg = superblock::testing::makeRegistry({fs::path(SUPERBLOCK_PLUGIN_DIR) / "libsuperblock_std.so"}).release();
+    reg->add<UpdateThrower>();
     return reg;
   }();
   return *r;

@@ -1,5 +1,6 @@
-// Test-only block types and a builder for DiagramNode values, so the engine tests depend on
-// neither the loader nor the standard block plugin.
+// Test-only block types, declared as plugins declare theirs and registered in-process, and a
+// builder for DiagramNode values, so the engine tests depend on neither the loader nor the standard
+// block plugin.
 #pragma once
 
 #include <algorithm>
@@ -19,6 +20,8 @@
 #include "superblock/host/engine.hpp"
 #include "superblock/host/model.hpp"
 #include "superblock/host/registry.hpp"
+#include "superblock/sdk.hpp"
+#include "superblock/testing.hpp"
 
 namespace sbtest {
 
@@ -29,34 +32,26 @@ using namespace superblock;
 // y = K u (any width; y and u the same width).
 class Gain final : public Block {
  public:
-  explicit Gain(const Params& p) : k_(p.scalar("K")) {
-    addInput("u");
-    addOutput("y");
-  }
-  void inferWidths(Widths& w) override {
-    if (w.in(0) >= 0) w.setOut(0, w.in(0));
-    if (w.out(0) >= 0) w.setIn(0, w.out(0));
+  static auto declare() {
+    return Declaration<Gain>("Gain", "test", "y = K u")
+        .param("K", &Gain::k_, 1.0, "gain")
+        .input("u", "input")
+        .output("y", "K u").sameWidthAs("u");
   }
   void output(const StepContext&) override { out(0) = k_ * in(0); }
 
  private:
-  double k_;
+  double k_ = 1.0;
 };
 
-// y = u1 + u2, all the same width.
+// y = u1 + u2, all the same width (each input tied to y, so a width known at any end spreads).
 class Sum final : public Block {
  public:
-  explicit Sum(const Params&) {
-    addInput("u1");
-    addInput("u2");
-    addOutput("y");
-  }
-  void inferWidths(Widths& w) override {
-    int k = std::max({w.in(0), w.in(1), w.out(0)});
-    if (k < 0) return;
-    w.setIn(0, k);
-    w.setIn(1, k);
-    w.setOut(0, k);
+  static auto declare() {
+    return Declaration<Sum>("Sum", "test", "y = u1 + u2")
+        .input("u1", "first term").sameWidthAs("y")
+        .input("u2", "second term").sameWidthAs("y")
+        .output("y", "u1 + u2");
   }
   void output(const StepContext&) override { out(0) = in(0) + in(1); }
 };
@@ -64,13 +59,17 @@ class Sum final : public Block {
 // dx/dt = u, y = x, x(0) = x0 (scalar). With "upper" given, update() clamps x to <= upper.
 class Integrator final : public Block {
  public:
-  explicit Integrator(const Params& p)
-      : x0_(p.scalar("x0")), clamp_(p.given("upper")), upper_(p.scalar("upper")) {
-    addInput("u", 1);
-    addOutput("y", 1);
+  static auto declare() {
+    return Declaration<Integrator>("Integrator", "test", "dx/dt = u, y = x")
+        .param("x0", &Integrator::x0_, 0.0, "initial state")
+        .param("upper", &Integrator::upper_, 0.0, "upper limit, applied in update() when given")
+        .input("u", "derivative").width(1)
+        .output("y", "the state").width(1)
+        .feedthrough(none)
+        .continuousStates("one", [](const Integrator&) { return 1; })
+        .sampleTime(SampleTimeRule::Continuous);
   }
-  bool feedthrough(int, int) const override { return false; }
-  int continuousStates() const override { return 1; }
+  void setup(const Params& p) { clamp_ = p.given("upper"); }
   void initialize(const InitContext&) override { x()(0) = x0_; }
   void output(const StepContext&) override { out(0) = x(); }
   void update(const StepContext&) override {
@@ -79,24 +78,22 @@ class Integrator final : public Block {
   void derivatives(const StepContext&) override { dx() = in(0); }
 
  private:
-  double x0_;
-  bool clamp_;
-  double upper_;
+  double x0_ = 0.0;
+  bool clamp_ = false;
+  double upper_ = 0.0;
 };
 
 // y(k) = u(k-1), x(0) = 0 (any width).
 class UnitDelay final : public Block {
  public:
-  explicit UnitDelay(const Params&) {
-    addInput("u");
-    addOutput("y");
+  static auto declare() {
+    return Declaration<UnitDelay>("UnitDelay", "test", "y(k) = u(k-1)")
+        .input("u", "input")
+        .output("y", "the previous input").sameWidthAs("u")
+        .feedthrough(none)
+        .discreteStates("one per element of u", [](const UnitDelay& b) { return b.inputWidth(0); })
+        .sampleTime(SampleTimeRule::Discrete);
   }
-  void inferWidths(Widths& w) override {
-    if (w.in(0) >= 0) w.setOut(0, w.in(0));
-    if (w.out(0) >= 0) w.setIn(0, w.out(0));
-  }
-  bool feedthrough(int, int) const override { return false; }
-  int discreteStates() const override { return inputWidth(0); }
   void output(const StepContext&) override { out(0) = xd(); }
   void update(const StepContext&) override { xd() = in(0); }
 };
@@ -104,7 +101,12 @@ class UnitDelay final : public Block {
 // y = value (a vector), once.
 class Constant final : public Block {
  public:
-  explicit Constant(const Params& p) : v_(p.vector("value")) { addOutput("y", static_cast<int>(v_.size())); }
+  static auto declare() {
+    return Declaration<Constant>("Constant", "test", "y = value")
+        .param("value", &Constant::v_, required, "the output")
+        .output("y", "value").width("the length of value", [](const Constant& b) { return b.v_.size(); })
+        .sampleTime(SampleTimeRule::Constant);
+  }
   void output(const StepContext&) override { out(0) = v_; }
 
  private:
@@ -114,27 +116,38 @@ class Constant final : public Block {
 // x(k+1) = x(k) + 1, y = x, x(0) = 0.
 class Counter final : public Block {
  public:
-  explicit Counter(const Params&) { addOutput("y", 1); }
-  int discreteStates() const override { return 1; }
+  static auto declare() {
+    return Declaration<Counter>("Counter", "test", "counts its hits")
+        .output("y", "the count").width(1)
+        .discreteStates("one", [](const Counter&) { return 1; })
+        .sampleTime(SampleTimeRule::Discrete);
+  }
   void output(const StepContext&) override { out(0) = xd(); }
   void update(const StepContext&) override { xd()(0) += 1.0; }
 };
 
 // A sink of fixed width that counts its calls; metrics {"outputs": n, "finished": bool,
-// "last": u[0] at its last output()}.
+// "last": u[0] at its last output()}. Its input width is set at once, before any propagation, so
+// that a conflict with a fixed-width source is the compiler's, reported on the connection.
 class Probe final : public Block {
  public:
-  explicit Probe(const Params& p) { addInput("u", static_cast<int>(p.integer("width"))); }
+  static auto declare() {
+    return Declaration<Probe>("Probe", "test", "a counting sink")
+        .param("width", &Probe::width_, 1, "input width")
+        .input("u", "the probed signal")
+        .metric("outputs", &Probe::outputs_, "output() calls")
+        .metric("finished", &Probe::finished_, "whether finish() ran")
+        .metric("last", &Probe::last_, "u[0] at the last output()");
+  }
+  void inferWidths(Widths& w) override { w.setIn(0, static_cast<int>(width_)); }
   void output(const StepContext&) override {
     ++outputs_;
     last_ = in(0)(0);
   }
   void finish(const StepContext&) override { finished_ = true; }
-  nlohmann::json metrics() const override {
-    return {{"outputs", outputs_}, {"finished", finished_}, {"last", last_}};
-  }
 
  private:
+  long width_ = 1;
   long outputs_ = 0;
   double last_ = 0.0;
   bool finished_ = false;
@@ -143,7 +156,13 @@ class Probe final : public Block {
 // y = t until t >= at, then NaN (or +Inf with inf = true).
 class Poison final : public Block {
  public:
-  explicit Poison(const Params& p) : at_(p.scalar("at")), inf_(p.boolean("inf")) { addOutput("y", 1); }
+  static auto declare() {
+    return Declaration<Poison>("Poison", "test", "y = t, then NaN or Inf")
+        .param("at", &Poison::at_, 0.0, "when y goes bad")
+        .param("inf", &Poison::inf_, false, "Inf instead of NaN")
+        .output("y", "t, then NaN or Inf").width(1)
+        .sampleTime(SampleTimeRule::Source);
+  }
   void output(const StepContext& c) override {
     out(0)(0) = c.t >= at_ - 1e-12 ? (inf_ ? std::numeric_limits<double>::infinity()
                                            : std::numeric_limits<double>::quiet_NaN())
@@ -151,19 +170,23 @@ class Poison final : public Block {
   }
 
  private:
-  double at_;
-  bool inf_;
+  double at_ = 0.0;
+  bool inf_ = false;
 };
 
 // Throws at major steps with t >= at: Error(BlockFailure) or, with plain = true, std::runtime_error.
 // With in_derivatives = true it throws from derivatives() instead (a solver stage).
 class Thrower final : public Block {
  public:
-  explicit Thrower(const Params& p)
-      : at_(p.scalar("at")), plain_(p.boolean("plain")), deriv_(p.boolean("in_derivatives")) {
-    addOutput("y", 1);
+  static auto declare() {
+    return Declaration<Thrower>("Thrower", "test", "throws from t = at")
+        .param("at", &Thrower::at_, 0.0, "when it throws")
+        .param("plain", &Thrower::plain_, false, "a std::runtime_error instead of an Error")
+        .param("in_derivatives", &Thrower::deriv_, false, "throws in derivatives() instead of output()")
+        .output("y", "its state").width(1)
+        .continuousStates("one", [](const Thrower&) { return 1; })
+        .sampleTime(SampleTimeRule::Continuous);
   }
-  int continuousStates() const override { return 1; }
   void output(const StepContext& c) override {
     out(0) = x();
     if (!deriv_ && c.major && c.t >= at_ - 1e-12) fail();
@@ -178,15 +201,19 @@ class Thrower final : public Block {
     if (plain_) throw std::runtime_error("overheated");
     throw Error(ErrorCode::BlockFailure, {}, "overheated");
   }
-  double at_;
-  bool plain_;
-  bool deriv_;
+  double at_ = 0.0;
+  bool plain_ = false;
+  bool deriv_ = false;
 };
 
 // y uniform in [0, 1) from its InitContext seed (splitmix64 stream).
 class Noise final : public Block {
  public:
-  explicit Noise(const Params&) { addOutput("y", 1); }
+  static auto declare() {
+    return Declaration<Noise>("Noise", "test", "uniform noise from the block's seed")
+        .output("y", "uniform in [0, 1)").width(1)
+        .sampleTime(SampleTimeRule::Discrete);
+  }
   void initialize(const InitContext& c) override { s_ = c.seed; }
   void output(const StepContext&) override {
     std::uint64_t z = (s_ += 0x9e3779b97f4a7c15ull);
@@ -200,60 +227,56 @@ class Noise final : public Block {
   std::uint64_t s_ = 0;
 };
 
-// Passes u through; metrics() throws.
+// y = 1; metrics() throws.
 class BadMetrics final : public Block {
  public:
-  explicit BadMetrics(const Params&) { addOutput("y", 1); }
+  static auto declare() {
+    return Declaration<BadMetrics>("BadMetrics", "test", "metrics() throws")
+        .output("y", "1").width(1)
+        .sampleTime(SampleTimeRule::Constant);
+  }
   void output(const StepContext&) override { out(0)(0) = 1.0; }
   nlohmann::json metrics() const override { throw std::runtime_error("no metrics today"); }
 };
 
-inline ParamSpec param(std::string name, ParamKind kind, nlohmann::json def) {
-  return {std::move(name), kind, std::move(def), "", "", {}};
-}
+// Creation fails in setup(): with an Error of the block's own, or with another exception.
+class FailsWithError final : public Block {
+ public:
+  static auto declare() {
+    return Declaration<FailsWithError>("FailsWithError", "test", "setup() throws an Error")
+        .sampleTime(SampleTimeRule::Constant);
+  }
+  void setup(const Params&) { throw Error(ErrorCode::ParamValue, {}, "value out of range"); }
+  void output(const StepContext&) override {}
+};
+
+class FailsWithException final : public Block {
+ public:
+  static auto declare() {
+    return Declaration<FailsWithException>("FailsWithException", "test", "setup() throws a std::runtime_error")
+        .sampleTime(SampleTimeRule::Constant);
+  }
+  void setup(const Params&) { throw std::runtime_error("boom"); }
+  void output(const StepContext&) override {}
+};
 
 // A registry with the builtins plus the test types above, registered in-process.
 inline Registry& testRegistry() {
   static Registry r = [] {
     Registry reg;
-    auto add = [&reg](std::string type, SampleTimeRule rule, std::vector<ParamSpec> params,
-                      std::function<std::unique_ptr<Block>(const Params&)> make) {
-      BlockTypeInfo info;
-      info.type = std::move(type);
-      info.category = "test";
-      info.doc = "test block";
-      info.sample_time = rule;
-      info.params = std::move(params);
-      info.create = std::move(make);
-      reg.add(std::move(info));
-    };
-    using R = SampleTimeRule;
-    using K = ParamKind;
-    add("Gain", R::Inherited, {param("K", K::Scalar, 1.0)},
-        [](const Params& p) { return std::make_unique<Gain>(p); });
-    add("Sum", R::Inherited, {}, [](const Params& p) { return std::make_unique<Sum>(p); });
-    add("Integrator", R::Continuous, {param("x0", K::Scalar, 0.0), param("upper", K::Scalar, 0.0)},
-        [](const Params& p) { return std::make_unique<Integrator>(p); });
-    add("UnitDelay", R::Discrete, {}, [](const Params& p) { return std::make_unique<UnitDelay>(p); });
-    add("Constant", R::Constant, {param("value", K::Vector, nullptr)},
-        [](const Params& p) { return std::make_unique<Constant>(p); });
-    add("Counter", R::Discrete, {}, [](const Params& p) { return std::make_unique<Counter>(p); });
-    add("Probe", R::Inherited, {param("width", K::Integer, 1)},
-        [](const Params& p) { return std::make_unique<Probe>(p); });
-    add("Poison", R::Source, {param("at", K::Scalar, 0.0), param("inf", K::Boolean, false)},
-        [](const Params& p) { return std::make_unique<Poison>(p); });
-    add("Thrower", R::Continuous,
-        {param("at", K::Scalar, 0.0), param("plain", K::Boolean, false),
-         param("in_derivatives", K::Boolean, false)},
-        [](const Params& p) { return std::make_unique<Thrower>(p); });
-    add("Noise", R::Discrete, {}, [](const Params& p) { return std::make_unique<Noise>(p); });
-    add("BadMetrics", R::Constant, {}, [](const Params& p) { return std::make_unique<BadMetrics>(p); });
-    add("FailsWithError", R::Constant, {}, [](const Params&) -> std::unique_ptr<Block> {
-      throw Error(ErrorCode::ParamValue, {}, "value out of range");
-    });
-    add("FailsWithException", R::Constant, {}, [](const Params&) -> std::unique_ptr<Block> {
-      throw std::runtime_error("boom");
-    });
+    reg.add<Gain>();
+    reg.add<Sum>();
+    reg.add<Integrator>();
+    reg.add<UnitDelay>();
+    reg.add<Constant>();
+    reg.add<Counter>();
+    reg.add<Probe>();
+    reg.add<Poison>();
+    reg.add<Thrower>();
+    reg.add<Noise>();
+    reg.add<BadMetrics>();
+    reg.add<FailsWithError>();
+    reg.add<FailsWithException>();
     return reg;
   }();
   return r;
@@ -383,23 +406,13 @@ class DiagramBuilder {
 
 // Compiles and expects an Error; returns it.
 inline Error compileError(const DiagramBuilder& b) {
-  DiagramNode d = b.build();
-  try {
-    compile(d, testRegistry());
-  } catch (const Error& e) {
-    return e;
-  }
-  throw std::runtime_error("compile() did not throw");
+  const DiagramNode d = b.build();
+  return superblock::testing::errorOf([&] { compile(d, testRegistry()); });
 }
 
-// The values of one log column, by name.
+// The values of one log column, by name (Error when there is none).
 inline std::vector<double> column(const RunResult& r, const std::string& name) {
-  std::size_t c = 0;
-  while (c < r.columns.size() && r.columns[c] != name) ++c;
-  if (c == r.columns.size()) throw std::runtime_error("no column " + name);
-  std::vector<double> v;
-  for (std::size_t row = 0; row < r.rows(); ++row) v.push_back(r.samples[row * r.columns.size() + c]);
-  return v;
+  return superblock::testing::Result(r).column(name);
 }
 
 // Inport / Outport param helper: width.

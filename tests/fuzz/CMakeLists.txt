@@ -11,12 +11,10 @@ endif()
 
 foreach(target fuzz_diagram fuzz_table)
   add_executable(${target} ${target}.cpp)
-  target_link_libraries(${target} PRIVATE superblock_core)
-  target_include_directories(${target} PRIVATE "${PROJECT_SOURCE_DIR}/tests/support")  # build_registry.hpp
+  target_link_libraries(${target} PRIVATE superblock_core superblock_testing)
   target_compile_options(${target} PRIVATE -fsanitize=fuzzer)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
   target_compile_definitions(${target} PRIVATE
-    SUPERBLOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    SUPERBLOCK_PLUGIN_DIR="${SUPERBLOCK_PLUGIN_OUTPUT_DIR}")
+    SUPERBLOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(${target} superblock_std superblock_aero superblock_adaptive)
 endforeach()

@@ -1,5 +1,5 @@
-// Shared by the libFuzzer targets: the plugins of the fuzz build (testsupport::buildRegistry(), the
-// same registry as the tests and benchmarks), and a private scratch folder for the inputs whose
+// Shared by the libFuzzer targets: the plugins of the fuzz build (the test kit's registry, the
+// same as the tests' and the benchmarks'), and a private scratch folder for the inputs whose
 // entries link to the seeds' own folders, so that an input written there resolves the relative
 // includes and data files of the seed it came from (the seed corpus is the thesis, the example
 // diagrams and the test data). The folder is in /dev/shm when there is one (the input is written
@@ -16,11 +16,11 @@
 #include <fcntl.h>
 #include <unistd.h>
 
-#include "build_registry.hpp"
+#include "superblock/testing.hpp"
 
 namespace fuzz_support {
 
-inline const superblock::Registry& registry() { return testsupport::buildRegistry(); }
+inline const superblock::Registry& registry() { return superblock::testing::registry(); }
 
 // The folder the inputs are written to: <root>/in. Both <root> and <root>/in link to every entry
 // of diagrams/thesis and tests/loader/data, and "aux" to tests/data/invalid/aux, so that the seeds

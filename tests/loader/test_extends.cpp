@@ -1,10 +1,12 @@
 // "extends": a diagram that is another diagram with some variables and simulation keys overridden
 // (how the thesis scenarios are written).
-#include "loader_fixture.hpp"
+#include <gtest/gtest.h>
+
+#include "loader_blocks.hpp"
 
 namespace {
 
-using loader_test::expectError;
+using loader_test::errorOf;
 using loader_test::TempDir;
 using superblock::ErrorCode;
 
@@ -56,7 +58,7 @@ TEST(Extends, UnknownVariableNamesTheExtendingFileAndSuggests) {
   TempDir dir;
   dir.write("base.json", kBase);
   dir.write("s.json", R"({"format": "superblock/1", "extends": "base.json", "variables": {"kk": 5.0}})");
-  const auto e = expectError(
+  const auto e = errorOf(
       [&] { superblock::loadDiagram(dir.path() / "s.json", loader_test::testRegistry()); },
       ErrorCode::UnknownVariable);
   EXPECT_NE(e.where().file.find("s.json"), std::string::npos) << e.what();
@@ -68,7 +70,7 @@ TEST(Extends, BlocksAreNotAllowedBesideExtends) {
   TempDir dir;
   dir.write("base.json", kBase);
   dir.write("s.json", R"({"format": "superblock/1", "extends": "base.json", "blocks": []})");
-  expectError([&] { superblock::loadDiagram(dir.path() / "s.json", loader_test::testRegistry()); },
+  errorOf([&] { superblock::loadDiagram(dir.path() / "s.json", loader_test::testRegistry()); },
               ErrorCode::UnknownKey);
 }
 
@@ -77,10 +79,10 @@ TEST(Extends, MissingAndCircularBasesAreIncludeErrors) {
   dir.write("a.json", R"({"format": "superblock/1", "extends": "b.json"})");
   dir.write("b.json", R"({"format": "superblock/1", "extends": "a.json"})");
   dir.write("m.json", R"({"format": "superblock/1", "extends": "nope.json"})");
-  auto e = expectError([&] { superblock::loadDiagram(dir.path() / "a.json", loader_test::testRegistry()); },
+  auto e = errorOf([&] { superblock::loadDiagram(dir.path() / "a.json", loader_test::testRegistry()); },
                        ErrorCode::Include);
   EXPECT_EQ(e.where().pointer, "/extends");
-  e = expectError([&] { superblock::loadDiagram(dir.path() / "m.json", loader_test::testRegistry()); },
+  e = errorOf([&] { superblock::loadDiagram(dir.path() / "m.json", loader_test::testRegistry()); },
                   ErrorCode::Include);
   EXPECT_NE(std::string(e.what()).find("nope.json"), std::string::npos) << e.what();
 }

@@ -3,7 +3,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "loader_fixture.hpp"
+#include <gtest/gtest.h>
+
+#include "loader_blocks.hpp"
 
 using namespace superblock;
 using namespace loader_test;
@@ -26,7 +28,7 @@ TEST(LoaderJson, SyntaxErrorReportsLineAndColumnOfTheOffendingCharacter) {
   const std::size_t line = 1 + std::count(text.begin(), text.begin() + bad, '\n');
   const std::size_t column = bad - text.rfind('\n', bad);
   EXPECT_EQ(line, 6u);  // the fixture's second block
-  Error e = expectError([&] { loadDiagram(file, testRegistry()); }, ErrorCode::Json);
+  Error e = errorOf([&] { loadDiagram(file, testRegistry()); }, ErrorCode::Json);
   EXPECT_EQ(e.where().file, file.string());
   EXPECT_NE(e.message().find("line " + std::to_string(line) + ", column " + std::to_string(column)),
             std::string::npos)
@@ -36,7 +38,7 @@ TEST(LoaderJson, SyntaxErrorReportsLineAndColumnOfTheOffendingCharacter) {
 TEST(LoaderJson, SyntaxErrorAtEndOfInput) {
   TempDir dir;
   dir.write("cut.json", "{\n  \"format\": \"superblock/1\",\n  \"blocks\": [\n");
-  Error e = expectError([&] { loadDiagram(dir.path() / "cut.json", testRegistry()); },
+  Error e = errorOf([&] { loadDiagram(dir.path() / "cut.json", testRegistry()); },
                         ErrorCode::Json);
   // Three full lines were read: the end of input is line 4, column 1.
   EXPECT_NE(e.message().find("line 4, column 1"), std::string::npos) << e.message();
@@ -44,7 +46,7 @@ TEST(LoaderJson, SyntaxErrorAtEndOfInput) {
 
 TEST(LoaderJson, MissingTopFileIsIo) {
   const auto file = dataDir() / "there_is_no_such_diagram.json";
-  Error e = expectError([&] { loadDiagram(file, testRegistry()); }, ErrorCode::Io);
+  Error e = errorOf([&] { loadDiagram(file, testRegistry()); }, ErrorCode::Io);
   EXPECT_EQ(e.where().file, file.string());
   EXPECT_NE(e.message().find("not found"), std::string::npos);
 }
@@ -53,25 +55,25 @@ TEST(LoaderJson, DuplicateKeyIsReportedAtItsObject) {
   TempDir dir;
   dir.write("dup.json", R"({"format": "superblock/1", "blocks": [
       {"id": "g", "type": "Gain", "params": {"K": 1, "K": 2}}]})");
-  Error e = expectError([&] { loadDiagram(dir.path() / "dup.json", testRegistry()); },
+  Error e = errorOf([&] { loadDiagram(dir.path() / "dup.json", testRegistry()); },
                         ErrorCode::Json);
   EXPECT_EQ(e.where().pointer, "/blocks/0/params");
   EXPECT_NE(e.message().find("'K'"), std::string::npos);
 }
 
 TEST(LoaderJson, FormatIsRequiredAndExact) {
-  Error missing = expectError([] { loadText(R"({"blocks": [{"id": "g", "type": "Sink"}]})"); },
+  Error missing = errorOf([] { loadText(R"({"blocks": [{"id": "g", "type": "Sink"}]})"); },
                               ErrorCode::MissingKey);
   EXPECT_EQ(missing.where().file, "mem.json");
   EXPECT_NE(missing.message().find("superblock/1"), std::string::npos);
-  Error wrong = expectError(
+  Error wrong = errorOf(
       [] { loadText(R"({"format": "superblock/2", "blocks": [{"id": "g", "type": "Sink"}]})"); },
       ErrorCode::Format);
   EXPECT_EQ(wrong.where().pointer, "/format");
 }
 
 TEST(LoaderJson, UnknownTopLevelKeySuggestsTheRightOne) {
-  Error e = expectError(
+  Error e = errorOf(
       [] {
         loadText(R"({"format": "superblock/1", "blocks": [{"id": "g", "type": "Sink"}],
                      "conections": []})");
@@ -84,13 +86,13 @@ TEST(LoaderJson, UnknownTopLevelKeySuggestsTheRightOne) {
 }
 
 TEST(LoaderJson, BlocksAreRequiredAndNonEmpty) {
-  Error missing = expectError([] { loadText(R"({"format": "superblock/1"})"); },
+  Error missing = errorOf([] { loadText(R"({"format": "superblock/1"})"); },
                               ErrorCode::MissingKey);
   EXPECT_NE(missing.message().find("blocks"), std::string::npos);
-  Error empty = expectError([] { loadText(R"({"format": "superblock/1", "blocks": []})"); },
+  Error empty = errorOf([] { loadText(R"({"format": "superblock/1", "blocks": []})"); },
                             ErrorCode::ParamValue);
   EXPECT_EQ(empty.where().pointer, "/blocks");
-  expectError([] { loadText(R"({"format": "superblock/1", "blocks": {}})"); }, ErrorCode::ParamKind);
+  errorOf([] { loadText(R"({"format": "superblock/1", "blocks": {}})"); }, ErrorCode::ParamKind);
 }
 
 TEST(LoaderJson, SchemaNameAndDescriptionAreAccepted) {

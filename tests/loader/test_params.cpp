@@ -1,7 +1,9 @@
 // Block parameters of every kind, defaults, sample times, and the Params accessors.
 #include <numbers>
 
-#include "loader_fixture.hpp"
+#include <gtest/gtest.h>
+
+#include "loader_blocks.hpp"
 
 using namespace superblock;
 using namespace loader_test;
@@ -17,7 +19,7 @@ Params kinds(const std::string& params, const std::string& variables = "{}") {
 }  // namespace
 
 TEST(LoaderParams, UnknownParameterSuggestsTheDeclaredOne) {
-  Error e = expectError([] {
+  Error e = errorOf([] {
     loadText(R"({"format": "superblock/1", "blocks": [{"id": "s", "type": "Sink"},
                 {"id": "g", "type": "Gain", "params": {"Gian": 2}}]})");
   }, ErrorCode::UnknownKey);
@@ -28,7 +30,7 @@ TEST(LoaderParams, UnknownParameterSuggestsTheDeclaredOne) {
 }
 
 TEST(LoaderParams, MissingRequiredParameter) {
-  Error e = expectError([] { loadText(oneBlock(R"({"id": "g", "type": "Gain"})")); },
+  Error e = errorOf([] { loadText(oneBlock(R"({"id": "g", "type": "Gain"})")); },
                         ErrorCode::MissingKey);
   EXPECT_EQ(e.where().pointer, "/blocks/0");
   EXPECT_NE(e.message().find("'K' of Gain"), std::string::npos);
@@ -55,7 +57,7 @@ TEST(LoaderParams, DefaultsAreEvaluatedAndMarked) {
 }
 
 TEST(LoaderParams, IntegerMustBeIntegral) {
-  Error e = expectError([] { kinds(R"({"n": 2.5})"); }, ErrorCode::ParamKind);
+  Error e = errorOf([] { kinds(R"({"n": 2.5})"); }, ErrorCode::ParamKind);
   EXPECT_EQ(e.where().pointer, "/blocks/0/params/n");
   EXPECT_NE(e.message().find("integer"), std::string::npos);
 }
@@ -65,7 +67,7 @@ TEST(LoaderParams, BooleanFromLiteralNumberOrExpression) {
   EXPECT_FALSE(kinds(R"({"b": 0})").boolean("b"));
   EXPECT_TRUE(kinds(R"({"b": "x > 1"})", R"({"x": 2})").boolean("b"));
   EXPECT_FALSE(kinds(R"({"b": "x > 1"})", R"({"x": 0.5})").boolean("b"));
-  expectError([] { kinds(R"({"s": true})"); }, ErrorCode::ParamKind);
+  errorOf([] { kinds(R"({"s": true})"); }, ErrorCode::ParamKind);
 }
 
 TEST(LoaderParams, VectorShapes) {
@@ -73,11 +75,11 @@ TEST(LoaderParams, VectorShapes) {
   EXPECT_EQ(kinds(R"({"v": [[1], [2], [3]]})").vector("v"), Eigen::Vector3d(1, 2, 3));
   EXPECT_EQ(kinds(R"({"v": [[1, 2, 3]]})").vector("v"), Eigen::Vector3d(1, 2, 3));
   EXPECT_EQ(kinds(R"({"v": []})").vector("v").size(), 0);
-  Error e = expectError([] { kinds(R"({"v": [[1, 2], [3, 4]]})"); }, ErrorCode::ParamKind);
+  Error e = errorOf([] { kinds(R"({"v": [[1, 2], [3, 4]]})"); }, ErrorCode::ParamKind);
   EXPECT_NE(e.message().find("2x2 matrix"), std::string::npos) << e.message();
-  Error mixed = expectError([] { kinds(R"({"v": [[1], 2]})"); }, ErrorCode::ParamKind);
+  Error mixed = errorOf([] { kinds(R"({"v": [[1], 2]})"); }, ErrorCode::ParamKind);
   EXPECT_EQ(mixed.where().pointer, "/blocks/0/params/v/1");
-  Error el = expectError([] { kinds(R"({"v": [1, "q"]})"); }, ErrorCode::UnknownVariable);
+  Error el = errorOf([] { kinds(R"({"v": [1, "q"]})"); }, ErrorCode::UnknownVariable);
   EXPECT_EQ(el.where().pointer, "/blocks/0/params/v/1");
 }
 
@@ -92,13 +94,13 @@ TEST(LoaderParams, MatrixShapes) {
   const Eigen::MatrixXd m = kinds(R"({"m": [[1, 2], [3, "x"]]})", R"({"x": 7})").matrix("m");
   EXPECT_DOUBLE_EQ(m(1, 1), 7.0);
   EXPECT_DOUBLE_EQ(m(0, 1), 2.0);
-  Error e = expectError([] { kinds(R"({"m": [[1, 2], [3]]})"); }, ErrorCode::ParamKind);
+  Error e = errorOf([] { kinds(R"({"m": [[1, 2], [3]]})"); }, ErrorCode::ParamKind);
   EXPECT_EQ(e.where().pointer, "/blocks/0/params/m/1");
   EXPECT_NE(e.message().find("row 1"), std::string::npos) << e.message();
 }
 
 TEST(LoaderParams, StringChoicesAndStringVariables) {
-  Error e = expectError([] {
+  Error e = errorOf([] {
     loadText(oneBlock(R"({"id": "t", "type": "Table", "params": {"file": "x.csv", "method": "lnear"}})"));
   }, ErrorCode::ParamValue);
   EXPECT_EQ(e.where().pointer, "/blocks/0/params/method");
@@ -106,9 +108,9 @@ TEST(LoaderParams, StringChoicesAndStringVariables) {
   EXPECT_EQ(kinds(R"({"str": "name"})", R"({"name": "from the variable"})").string("str"),
             "from the variable");
   EXPECT_EQ(kinds(R"({"str": "name"})").string("str"), "name");
-  expectError([] { kinds(R"({"str": 3})"); }, ErrorCode::ParamKind);
+  errorOf([] { kinds(R"({"str": 3})"); }, ErrorCode::ParamKind);
   // A numeric parameter cannot take a string variable.
-  expectError([] { kinds(R"({"s": "name"})", R"({"name": "text"})"); }, ErrorCode::ParamKind);
+  errorOf([] { kinds(R"({"s": "name"})", R"({"name": "text"})"); }, ErrorCode::ParamKind);
 }
 
 TEST(LoaderParams, PathIsRelativeToTheFileThatWroteIt) {
@@ -136,8 +138,8 @@ TEST(LoaderParams, SampleTimeForms) {
   EXPECT_EQ(st("\"constant\""), SampleTime::constant());
   EXPECT_EQ(st("[0.1, 0.05]"), SampleTime::discrete(0.1, 0.05));
   for (const char* bad : {"0", "-0.1", "[0.1, 0.1]", "[0.1, -0.01]", "\"1/0\"", "true", "[0.1]"})
-    expectError([&] { st(bad); }, ErrorCode::SampleTime);
-  Error typo = expectError([&] { st("\"continous\""); }, ErrorCode::SampleTime);
+    errorOf([&] { st(bad); }, ErrorCode::SampleTime);
+  Error typo = errorOf([&] { st("\"continous\""); }, ErrorCode::SampleTime);
   EXPECT_NE(typo.message().find("did you mean 'continuous'?"), std::string::npos) << typo.message();
   EXPECT_EQ(typo.where().pointer, "/blocks/0/sample_time");
 
@@ -150,17 +152,17 @@ TEST(LoaderParams, SampleTimeInsideParamsMovesToTheBlock) {
   EXPECT_EQ(*d.blocks[0].sample_time, SampleTime::discrete(0.2));
   EXPECT_EQ(d.blocks[0].sample_time_where.pointer, "/blocks/0/params/sample_time");
   EXPECT_FALSE(d.blocks[0].params.has("sample_time"));
-  expectError([] {
+  errorOf([] {
     loadText(oneBlock(R"({"id": "g", "type": "Gain", "sample_time": 0.1, "params": {"K": 1, "sample_time": 0.2}})"));
   }, ErrorCode::SampleTime);
 }
 
 TEST(LoaderParams, AccessorsCheckTheDeclaredKind) {
   Params p = kinds(R"({"v": [1, 2, 3]})");
-  expectError([&] { p.scalar("v"); }, ErrorCode::ParamKind);
-  expectError([&] { p.string("s"); }, ErrorCode::ParamKind);
-  expectError([&] { p.integer("s"); }, ErrorCode::ParamKind);
-  expectError([&] { p.scalar("absent"); }, ErrorCode::ParamKind);
+  errorOf([&] { p.scalar("v"); }, ErrorCode::ParamKind);
+  errorOf([&] { p.string("s"); }, ErrorCode::ParamKind);
+  errorOf([&] { p.integer("s"); }, ErrorCode::ParamKind);
+  errorOf([&] { p.scalar("absent"); }, ErrorCode::ParamKind);
   // Widening reads are fine: an integer as a scalar, a scalar as a 1-vector, a vector as a column.
   EXPECT_DOUBLE_EQ(p.scalar("n"), 3.0);
   EXPECT_EQ(p.vector("s").size(), 1);
@@ -173,12 +175,12 @@ TEST(LoaderParams, AccessorsCheckTheDeclaredKind) {
 
 TEST(LoaderParams, FailLocatesTheParameter) {
   Params p = kinds(R"({"s": -1})");
-  Error e = expectError([&] { p.fail("s", "must be >= 0"); }, ErrorCode::ParamValue);
+  Error e = errorOf([&] { p.fail("s", "must be >= 0"); }, ErrorCode::ParamValue);
   EXPECT_EQ(e.where().file, "mem.json");
   EXPECT_EQ(e.where().pointer, "/blocks/0/params/s");
   EXPECT_EQ(e.where().block_path, "k");
   EXPECT_NE(e.message().find("must be >= 0"), std::string::npos);
-  Error b = expectError([&] { p.failBlock("inconsistent"); }, ErrorCode::ParamValue);
+  Error b = errorOf([&] { p.failBlock("inconsistent"); }, ErrorCode::ParamValue);
   EXPECT_EQ(b.where().pointer, "/blocks/0");
   EXPECT_EQ(b.where().block_path, "k");
 }

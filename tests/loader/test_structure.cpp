@@ -1,5 +1,7 @@
 // Blocks, ids, types, connections, log entries and the resolved document.
-#include "loader_fixture.hpp"
+#include <gtest/gtest.h>
+
+#include "loader_blocks.hpp"
 
 using namespace superblock;
 using namespace loader_test;
@@ -11,7 +13,7 @@ std::string blocks(const std::string& list, const std::string& extra = "") {
 }  // namespace
 
 TEST(LoaderBlocks, DuplicateIdNamesTheFirstDefinition) {
-  Error e = expectError([] {
+  Error e = errorOf([] {
     loadText(blocks(R"({"id": "g", "type": "Sink"}, {"id": "h", "type": "Sink"}, {"id": "g", "type": "Sink"})"));
   }, ErrorCode::ParamValue);
   EXPECT_EQ(e.where().pointer, "/blocks/2/id");
@@ -20,26 +22,26 @@ TEST(LoaderBlocks, DuplicateIdNamesTheFirstDefinition) {
 }
 
 TEST(LoaderBlocks, IdSyntaxAndRequiredKeys) {
-  Error dot = expectError([] { loadText(blocks(R"({"id": "a.b", "type": "Sink"})")); },
+  Error dot = errorOf([] { loadText(blocks(R"({"id": "a.b", "type": "Sink"})")); },
                           ErrorCode::ParamValue);
   EXPECT_EQ(dot.where().pointer, "/blocks/0/id");
-  expectError([] { loadText(blocks(R"({"id": "9a", "type": "Sink"})")); }, ErrorCode::ParamValue);
+  errorOf([] { loadText(blocks(R"({"id": "9a", "type": "Sink"})")); }, ErrorCode::ParamValue);
   EXPECT_NO_THROW(loadText(blocks(R"({"id": "_a-9", "type": "Sink"})")));
-  expectError([] { loadText(blocks(R"({"type": "Sink"})")); }, ErrorCode::MissingKey);
-  expectError([] { loadText(blocks(R"({"id": "g"})")); }, ErrorCode::MissingKey);
-  expectError([] { loadText(blocks(R"({"id": 3, "type": "Sink"})")); }, ErrorCode::ParamKind);
-  Error key = expectError([] { loadText(blocks(R"({"id": "g", "type": "Sink", "parms": {}})")); },
+  errorOf([] { loadText(blocks(R"({"type": "Sink"})")); }, ErrorCode::MissingKey);
+  errorOf([] { loadText(blocks(R"({"id": "g"})")); }, ErrorCode::MissingKey);
+  errorOf([] { loadText(blocks(R"({"id": 3, "type": "Sink"})")); }, ErrorCode::ParamKind);
+  Error key = errorOf([] { loadText(blocks(R"({"id": "g", "type": "Sink", "parms": {}})")); },
                           ErrorCode::UnknownKey);
   EXPECT_EQ(key.where().pointer, "/blocks/0/parms");
   EXPECT_NE(key.message().find("did you mean 'params'?"), std::string::npos);
-  Error diagram = expectError(
+  Error diagram = errorOf(
       [] { loadText(blocks(R"({"id": "g", "type": "Sink", "diagram": "x.json"})")); },
       ErrorCode::UnknownKey);
   EXPECT_EQ(diagram.where().pointer, "/blocks/0/diagram");
 }
 
 TEST(LoaderBlocks, UnknownTypeSuggestsARegisteredOne) {
-  Error e = expectError([] { loadText(blocks(R"({"id": "g", "type": "Gian", "params": {"K": 1}})")); },
+  Error e = errorOf([] { loadText(blocks(R"({"id": "g", "type": "Gian", "params": {"K": 1}})")); },
                         ErrorCode::UnknownBlockType);
   EXPECT_EQ(e.where().pointer, "/blocks/0/type");
   EXPECT_EQ(e.where().block_path, "g");
@@ -73,14 +75,14 @@ TEST(LoaderConnections, SyntaxIsCheckedAndLocated) {
   const auto conn = [](const std::string& c) {
     return [c] { loadText(blocks(R"({"id": "a", "type": "Sink"})", R"(, "connections": [)" + c + "]")); };
   };
-  Error deep = expectError(conn(R"(["a.y", "ctrl.k1.u"])"), ErrorCode::Connection);
+  Error deep = errorOf(conn(R"(["a.y", "ctrl.k1.u"])"), ErrorCode::Connection);
   EXPECT_EQ(deep.where().pointer, "/connections/0/1");
-  expectError(conn(R"(["a.y"])"), ErrorCode::Connection);
-  expectError(conn(R"(["a.y", "b.u", "c.u"])"), ErrorCode::Connection);
-  expectError(conn(R"(["ay", "b.u"])"), ErrorCode::Connection);
-  expectError(conn(R"([".y", "b.u"])"), ErrorCode::Connection);
-  expectError(conn(R"(["a.", "b.u"])"), ErrorCode::Connection);
-  expectError(conn(R"([1, "b.u"])"), ErrorCode::Connection);
+  errorOf(conn(R"(["a.y"])"), ErrorCode::Connection);
+  errorOf(conn(R"(["a.y", "b.u", "c.u"])"), ErrorCode::Connection);
+  errorOf(conn(R"(["ay", "b.u"])"), ErrorCode::Connection);
+  errorOf(conn(R"([".y", "b.u"])"), ErrorCode::Connection);
+  errorOf(conn(R"(["a.", "b.u"])"), ErrorCode::Connection);
+  errorOf(conn(R"([1, "b.u"])"), ErrorCode::Connection);
 }
 
 TEST(LoaderLog, StringAndObjectEntries) {
@@ -97,13 +99,13 @@ TEST(LoaderLog, StringAndObjectEntries) {
   const auto log = [](const std::string& l) {
     return [l] { loadText(blocks(R"({"id": "a", "type": "Sink"})", R"(, "log": [)" + l + "]")); };
   };
-  expectError(log(R"("a")"), ErrorCode::Connection);
-  expectError(log(R"("a..y")"), ErrorCode::Connection);
-  Error missing = expectError(log(R"({"name": "x"})"), ErrorCode::MissingKey);
+  errorOf(log(R"("a")"), ErrorCode::Connection);
+  errorOf(log(R"("a..y")"), ErrorCode::Connection);
+  Error missing = errorOf(log(R"({"name": "x"})"), ErrorCode::MissingKey);
   EXPECT_EQ(missing.where().pointer, "/log/0");
-  Error key = expectError(log(R"({"signal": "a.y", "grup": "g"})"), ErrorCode::UnknownKey);
+  Error key = errorOf(log(R"({"signal": "a.y", "grup": "g"})"), ErrorCode::UnknownKey);
   EXPECT_NE(key.message().find("did you mean 'group'?"), std::string::npos);
-  expectError(log("3"), ErrorCode::ParamKind);
+  errorOf(log("3"), ErrorCode::ParamKind);
 }
 
 TEST(LoaderResolved, ContainsEvaluatedNumbersAndInlinedSubDiagrams) {

@@ -1,6 +1,8 @@
 // SuperBlocks: sub-diagram files and inline objects, params overriding variables, paths relative
 // to the sub-diagram, recursion, error locations, deep nesting.
-#include "loader_fixture.hpp"
+#include <gtest/gtest.h>
+
+#include "loader_blocks.hpp"
 
 using namespace superblock;
 using namespace loader_test;
@@ -67,7 +69,7 @@ TEST(LoaderSuperBlock, ParamsMustNameSubDiagramVariables) {
       "params": {"gian": 2},
       "diagram": {"format": "superblock/1", "variables": {"gain": 1},
                   "blocks": [{"id": "g", "type": "Gain", "params": {"K": "gain"}}]}}]})";
-  Error e = expectError([&] { loadText(text); }, ErrorCode::UnknownKey);
+  Error e = errorOf([&] { loadText(text); }, ErrorCode::UnknownKey);
   EXPECT_EQ(e.where().pointer, "/blocks/0/params/gian");
   EXPECT_EQ(e.where().block_path, "ctrl");
   EXPECT_NE(e.message().find("did you mean 'gain'?"), std::string::npos) << e.message();
@@ -79,7 +81,7 @@ TEST(LoaderSuperBlock, InlineDiagramIsLocatedInTheIncludingFile) {
       "diagram": {"format": "superblock/1", "variables": {"gain": 1},
                   "blocks": [{"id": "g", "type": "Gain", "params": {"K": "2*gain"}},
                              {"id": "h", "type": "Gain", "params": {"K": "nope"}}]}}]})";
-  Error e = expectError([&] { loadText(text, {}, "dir/top.json"); }, ErrorCode::UnknownVariable);
+  Error e = errorOf([&] { loadText(text, {}, "dir/top.json"); }, ErrorCode::UnknownVariable);
   EXPECT_EQ(e.where().file, "dir/top.json");
   EXPECT_EQ(e.where().pointer, "/blocks/0/diagram/blocks/1/params/K");
   EXPECT_EQ(e.where().block_path, "ctrl/h");
@@ -99,22 +101,22 @@ TEST(LoaderSuperBlock, InlineDiagramIsLocatedInTheIncludingFile) {
 }
 
 TEST(LoaderSuperBlock, InlineDiagramNeedsItsFormat) {
-  Error e = expectError([] {
+  Error e = errorOf([] {
     loadText(R"({"format": "superblock/1", "blocks": [{"id": "ctrl", "type": "SuperBlock",
       "diagram": {"blocks": [{"id": "g", "type": "Sink"}]}}]})");
   }, ErrorCode::MissingKey);
   EXPECT_EQ(e.where().pointer, "/blocks/0/diagram");
-  expectError([] {
+  errorOf([] {
     loadText(R"({"format": "superblock/1", "blocks": [{"id": "ctrl", "type": "SuperBlock"}]})");
   }, ErrorCode::MissingKey);
-  expectError([] {
+  errorOf([] {
     loadText(R"({"format": "superblock/1", "blocks": [{"id": "ctrl", "type": "SuperBlock", "diagram": 5}]})");
   }, ErrorCode::ParamKind);
 }
 
 TEST(LoaderSuperBlock, RecursiveIncludeListsTheChain) {
   const auto a = dataDir() / "recursive_a.json";
-  Error e = expectError([&] { loadDiagram(a, testRegistry()); }, ErrorCode::Include);
+  Error e = errorOf([&] { loadDiagram(a, testRegistry()); }, ErrorCode::Include);
   const std::string chain =
       a.string() + " -> " + norm(dataDir() / "recursive_b.json") + " -> " + norm(a);
   EXPECT_NE(e.message().find(chain), std::string::npos) << e.message();
@@ -125,7 +127,7 @@ TEST(LoaderSuperBlock, RecursiveIncludeListsTheChain) {
 
 TEST(LoaderSuperBlock, MissingSubFileNamesFileAndPointer) {
   const auto top = dataDir() / "missing_sub.json";
-  Error e = expectError([&] { loadDiagram(top, testRegistry()); }, ErrorCode::Include);
+  Error e = errorOf([&] { loadDiagram(top, testRegistry()); }, ErrorCode::Include);
   EXPECT_EQ(e.where().file, top.string());
   EXPECT_EQ(e.where().pointer, "/blocks/1/diagram");
   EXPECT_NE(e.message().find(norm(dataDir() / "no_such_controller.json")), std::string::npos)
@@ -133,12 +135,12 @@ TEST(LoaderSuperBlock, MissingSubFileNamesFileAndPointer) {
 }
 
 TEST(LoaderSuperBlock, ErrorsInsideASubFileNameThatFile) {
-  Error e = expectError([] { loadDiagram(dataDir() / "includes_bad_param.json", testRegistry()); },
+  Error e = errorOf([] { loadDiagram(dataDir() / "includes_bad_param.json", testRegistry()); },
                         ErrorCode::UnknownVariable);
   EXPECT_EQ(e.where().file, norm(dataDir() / "sub/bad_param.json"));
   EXPECT_EQ(e.where().pointer, "/blocks/0/params/K");
   EXPECT_EQ(e.where().block_path, "inner/g");
-  Error f = expectError([] { loadDiagram(dataDir() / "includes_no_format.json", testRegistry()); },
+  Error f = errorOf([] { loadDiagram(dataDir() / "includes_no_format.json", testRegistry()); },
                         ErrorCode::MissingKey);
   EXPECT_EQ(f.where().file, norm(dataDir() / "sub/no_format.json"));
   EXPECT_EQ(f.where().block_path, "inner");
@@ -146,7 +148,7 @@ TEST(LoaderSuperBlock, ErrorsInsideASubFileNameThatFile) {
   TempDir dir;
   dir.write("broken.json", "{\"format\": \"superblock/1\",\n \"blocks\": [}\n");
   dir.write("top.json", R"({"format": "superblock/1", "blocks": [{"id": "s", "type": "SuperBlock", "diagram": "broken.json"}]})");
-  Error j = expectError([&] { loadDiagram(dir.path() / "top.json", testRegistry()); }, ErrorCode::Json);
+  Error j = errorOf([&] { loadDiagram(dir.path() / "top.json", testRegistry()); }, ErrorCode::Json);
   EXPECT_EQ(j.where().file, norm(dir.path() / "broken.json"));
   EXPECT_NE(j.message().find("line 2, column 13"), std::string::npos) << j.message();
 }

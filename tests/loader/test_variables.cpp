@@ -5,7 +5,9 @@
 #include <thread>
 #include <vector>
 
-#include "loader_fixture.hpp"
+#include <gtest/gtest.h>
+
+#include "loader_blocks.hpp"
 
 using namespace superblock;
 using namespace loader_test;
@@ -43,17 +45,17 @@ TEST(LoaderVariables, ForwardReferencesAreEvaluatedAfterWhatTheyName) {
 }
 
 TEST(LoaderVariables, CircularDefinitionIsAnError) {
-  Error e = expectError([] {
+  Error e = errorOf([] {
     loadText(diagram(R"({"a": {"expr": "b + 1"}, "b": {"expr": "2*a"}})",
                      R"({"id": "g", "type": "Sink"})"));
   }, ErrorCode::Expression);
   EXPECT_NE(e.message().find("circular"), std::string::npos) << e.message();
-  expectError([] { loadText(diagram(R"({"a": {"expr": "a + 1"}})", R"({"id": "g", "type": "Sink"})")); },
+  errorOf([] { loadText(diagram(R"({"a": {"expr": "a + 1"}})", R"({"id": "g", "type": "Sink"})")); },
               ErrorCode::Expression);
 }
 
 TEST(LoaderVariables, UndefinedNameSuggestsAVariable) {
-  Error e = expectError([] {
+  Error e = errorOf([] {
     loadText(diagram(R"({"wn": 4})", R"({"id": "g", "type": "Gain", "params": {"K": "wm^2"}})"));
   }, ErrorCode::UnknownVariable);
   EXPECT_EQ(e.where().pointer, "/blocks/0/params/K");
@@ -63,12 +65,12 @@ TEST(LoaderVariables, UndefinedNameSuggestsAVariable) {
 }
 
 TEST(LoaderVariables, ParseErrorGivesMuparserMessageAndPosition) {
-  Error e = expectError([] {
+  Error e = errorOf([] {
     loadText(diagram(R"({"wn": 4})", R"({"id": "g", "type": "Gain", "params": {"K": "2*(wn"}})"));
   }, ErrorCode::Expression);
   EXPECT_NE(e.message().find("Missing parenthesis"), std::string::npos) << e.message();
   EXPECT_NE(e.message().find("position"), std::string::npos) << e.message();
-  Error two = expectError([] {
+  Error two = errorOf([] {
     loadText(diagram("{}", R"({"id": "g", "type": "Gain", "params": {"K": "1, 2"}})"));
   }, ErrorCode::Expression);
   EXPECT_NE(two.message().find("expected one"), std::string::npos) << two.message();
@@ -77,9 +79,9 @@ TEST(LoaderVariables, ParseErrorGivesMuparserMessageAndPosition) {
 TEST(LoaderVariables, NothingLeaksFromOneExpressionToTheNext) {
   // The loader reuses one muparser per thread. A name bound by one expression -- in a load that
   // failed, or as pi or a variable of another scope -- must not be seen by the next one.
-  expectError([] { loadText(diagram(R"({"q": 3})", R"({"id": "g", "type": "Gain", "params": {"K": "q*(2"}})")); },
+  errorOf([] { loadText(diagram(R"({"q": 3})", R"({"id": "g", "type": "Gain", "params": {"K": "q*(2"}})")); },
               ErrorCode::Expression);
-  Error e = expectError([] { loadText(diagram("{}", R"({"id": "g", "type": "Gain", "params": {"K": "q + 1"}})")); },
+  Error e = errorOf([] { loadText(diagram("{}", R"({"id": "g", "type": "Gain", "params": {"K": "q + 1"}})")); },
                         ErrorCode::UnknownVariable);
   EXPECT_NE(e.message().find("unknown variable 'q'"), std::string::npos) << e.message();
   // pi shadowed by a variable, then the constant again; e likewise.
@@ -108,7 +110,7 @@ TEST(LoaderVariables, NothingLeaksFromOneExpressionToTheNext) {
 }
 
 TEST(LoaderVariables, VectorVariableInAScalarExpressionIsNamed) {
-  Error e = expectError([] {
+  Error e = errorOf([] {
     loadText(diagram(R"({"v": [1, 2, 3]})", R"({"id": "g", "type": "Gain", "params": {"K": "2*v"}})"));
   }, ErrorCode::Expression);
   EXPECT_NE(e.message().find("'v', which is a 3-vector"), std::string::npos) << e.message();
@@ -132,7 +134,7 @@ TEST(LoaderVariables, BareMatrixVariableIsAWholeParameter) {
 }
 
 TEST(LoaderVariables, MatrixVariableWithRaggedRowsNamesTheRow) {
-  Error e = expectError([] {
+  Error e = errorOf([] {
     loadText(diagram(R"({"M": [[1, 2], [3]]})", R"({"id": "g", "type": "Sink"})"));
   }, ErrorCode::ParamKind);
   EXPECT_EQ(e.where().pointer, "/variables/M/1");
@@ -141,27 +143,27 @@ TEST(LoaderVariables, MatrixVariableWithRaggedRowsNamesTheRow) {
 }
 
 TEST(LoaderVariables, NonFiniteResultsAreRejected) {
-  Error var = expectError([] {
+  Error var = errorOf([] {
     loadText(diagram(R"({"x": {"expr": "1/0"}})", R"({"id": "g", "type": "Sink"})"));
   }, ErrorCode::ParamValue);
   EXPECT_EQ(var.where().pointer, "/variables/x/expr");
-  Error param = expectError([] {
+  Error param = errorOf([] {
     loadText(diagram("{}", R"j({"id": "g", "type": "Gain", "params": {"K": "sqrt(-1)"}})j"));
   }, ErrorCode::ParamValue);
   EXPECT_EQ(param.where().pointer, "/blocks/0/params/K");
 }
 
 TEST(LoaderVariables, VariableObjectKeysAreChecked) {
-  Error e = expectError([] {
+  Error e = errorOf([] {
     loadText(diagram(R"({"x": {"exp": "1"}})", R"({"id": "g", "type": "Sink"})"));
   }, ErrorCode::UnknownKey);
   EXPECT_EQ(e.where().pointer, "/variables/x/exp");
   EXPECT_NE(e.message().find("did you mean 'expr'?"), std::string::npos) << e.message();
-  expectError([] { loadText(diagram(R"({"x": {"doc": "no value"}})", R"({"id": "g", "type": "Sink"})")); },
+  errorOf([] { loadText(diagram(R"({"x": {"doc": "no value"}})", R"({"id": "g", "type": "Sink"})")); },
               ErrorCode::MissingKey);
-  expectError([] { loadText(diagram(R"({"x": true})", R"({"id": "g", "type": "Sink"})")); },
+  errorOf([] { loadText(diagram(R"({"x": true})", R"({"id": "g", "type": "Sink"})")); },
               ErrorCode::ParamKind);
-  expectError([] { loadText(diagram(R"({"my-var": 1})", R"({"id": "g", "type": "Sink"})")); },
+  errorOf([] { loadText(diagram(R"({"my-var": 1})", R"({"id": "g", "type": "Sink"})")); },
               ErrorCode::ParamValue);
 }
 
@@ -205,7 +207,7 @@ TEST(LoaderVariables, SetOverridePropagatesToExprVariables) {
 TEST(LoaderVariables, SetUnknownVariableIsAnError) {
   LoadOptions o;
   o.set["zetta"] = "1";
-  Error e = expectError([&] { loadDiagram(dataDir() / "second_order.json", testRegistry(), o); },
+  Error e = errorOf([&] { loadDiagram(dataDir() / "second_order.json", testRegistry(), o); },
                         ErrorCode::UnknownVariable);
   EXPECT_EQ(e.where().file, (dataDir() / "second_order.json").string());
   EXPECT_EQ(e.where().pointer, "/variables");
@@ -227,7 +229,7 @@ TEST(LoaderVariables, SetStringVariableIsRawTextRelativeToTheCurrentDirectory) {
 TEST(LoaderVariables, SetBadExpressionNamesTheSetting) {
   LoadOptions o;
   o.set["wn"] = "2*(";
-  Error e = expectError([&] { loadDiagram(dataDir() / "second_order.json", testRegistry(), o); },
+  Error e = errorOf([&] { loadDiagram(dataDir() / "second_order.json", testRegistry(), o); },
                         ErrorCode::Expression);
   EXPECT_EQ(e.where().pointer, "/variables/wn");
 }
@@ -266,22 +268,22 @@ TEST(LoaderSimulation, BadValuesAreLocated) {
   const auto sim = [](const std::string& s) {
     return [s] { loadText(diagram("{}", R"({"id": "g", "type": "Sink"})", R"(, "simulation": )" + s)); };
   };
-  Error solver = expectError(sim(R"({"solver": "rk5"})"), ErrorCode::ParamValue);
+  Error solver = errorOf(sim(R"({"solver": "rk5"})"), ErrorCode::ParamValue);
   EXPECT_EQ(solver.where().pointer, "/simulation/solver");
   EXPECT_NE(solver.message().find("did you mean 'rk4'?"), std::string::npos);
-  Error key = expectError(sim(R"({"t_fnal": 1})"), ErrorCode::UnknownKey);
+  Error key = errorOf(sim(R"({"t_fnal": 1})"), ErrorCode::UnknownKey);
   EXPECT_NE(key.message().find("did you mean 't_final'?"), std::string::npos);
-  expectError(sim(R"({"t_final": 0})"), ErrorCode::ParamValue);
-  expectError(sim(R"({"step": -0.1})"), ErrorCode::SampleTime);
-  expectError(sim(R"({"seed": -1})"), ErrorCode::ParamValue);
-  expectError(sim(R"({"seed": 1.5})"), ErrorCode::ParamValue);
-  expectError(sim(R"({"atol": 0})"), ErrorCode::ParamValue);
-  Error li = expectError(sim(R"({"step": 0.01, "log_interval": 0.015})"), ErrorCode::SampleTime);
+  errorOf(sim(R"({"t_final": 0})"), ErrorCode::ParamValue);
+  errorOf(sim(R"({"step": -0.1})"), ErrorCode::SampleTime);
+  errorOf(sim(R"({"seed": -1})"), ErrorCode::ParamValue);
+  errorOf(sim(R"({"seed": 1.5})"), ErrorCode::ParamValue);
+  errorOf(sim(R"({"atol": 0})"), ErrorCode::ParamValue);
+  Error li = errorOf(sim(R"({"step": 0.01, "log_interval": 0.015})"), ErrorCode::SampleTime);
   EXPECT_EQ(li.where().pointer, "/simulation/log_interval");
   EXPECT_NO_THROW(loadText(diagram("{}", R"({"id": "g", "type": "Sink"})",
                                    R"(, "simulation": {"step": 0.001, "log_interval": 0.003})")));
   LoadOptions bad;
   bad.t_final = -1.0;
-  expectError([&] { loadText(diagram("{}", R"({"id": "g", "type": "Sink"})"), bad); },
+  errorOf([&] { loadText(diagram("{}", R"({"id": "g", "type": "Sink"})"), bad); },
               ErrorCode::Usage);
 }

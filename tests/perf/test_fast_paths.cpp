@@ -15,13 +15,13 @@
 #include "superblock/host/diagram.hpp"
 #include "superblock/host/engine.hpp"
 #include "superblock/host/model.hpp"
-#include "build_registry.hpp"
+#include "superblock/testing.hpp"
 #include "superblock/host/registry.hpp"
 #include "simulate/simulate_internal.hpp"  // core/: the stage-pruning switch
 
 namespace {
 
-const superblock::Registry& registry() { return testsupport::buildRegistry(); }
+const superblock::Registry& registry() { return superblock::testing::registry(); }
 
 std::filesystem::path thesis() { return std::filesystem::path(SUPERBLOCK_SOURCE_DIR) / "diagrams" / "thesis"; }
 

@@ -17,3 +17,14 @@ superblock_add_test(test_plugin_loading SOURCES test_plugin_loading.cpp ../cli/c
   PLUGINS superblock superblock_std ${_fixture_targets})
 target_include_directories(test_plugin_loading PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../cli")
 target_compile_definitions(test_plugin_loading PRIVATE FIXTURE_PLUGIN_ROOT="${_fixture_root}")
+
+# The test kit's declaration-consistency check over every plugin the build made, and the core's types.
+set(_built_plugins "")
+foreach(p std aero adaptive)
+  if(TARGET superblock_${p})
+    list(APPEND _built_plugins ${p})
+  endif()
+endforeach()
+list(JOIN _built_plugins "," _built_plugins)
+superblock_add_test(test_consistency SOURCES test_consistency.cpp PLUGINS superblock_std superblock_aero superblock_adaptive)
+target_compile_definitions(test_consistency PRIVATE SUPERBLOCK_BUILT_PLUGINS="${_built_plugins}")

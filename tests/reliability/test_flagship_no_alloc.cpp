@@ -8,7 +8,7 @@
 #include <string>
 
 #include "alloc_counter.hpp"
-#include "reliability_registry.hpp"
+#include "superblock/testing.hpp"
 #include "superblock/host/diagram.hpp"
 #include "superblock/host/engine.hpp"
 #include "superblock/host/model.hpp"
@@ -20,9 +20,9 @@ using namespace superblock;
 std::size_t allocationsOfRun(const std::string& scenario, double t_final, bool accelerated) {
   LoadOptions options;
   options.t_final = t_final;
-  const auto file = reliability_test::sourceDir() / "diagrams/thesis/scenarios" / (scenario + ".json");
-  const DiagramNode d = loadDiagram(file, reliability_test::registry(), options);
-  const auto model = compile(d, reliability_test::registry());
+  const auto file = std::filesystem::path(SUPERBLOCK_SOURCE_DIR) / "diagrams/thesis/scenarios" / (scenario + ".json");
+  const DiagramNode d = loadDiagram(file, superblock::testing::registry(), options);
+  const auto model = compile(d, superblock::testing::registry());
   if (accelerated) accelerate(*model);  // before t = 0, like compile()
   std::size_t count = 0;
   {

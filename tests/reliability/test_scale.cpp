@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "reliability_registry.hpp"
+#include "superblock/testing.hpp"
 #include "superblock/host/diagram.hpp"
 #include "superblock/host/engine.hpp"
 #include "superblock/host/model.hpp"
@@ -46,8 +46,8 @@ TEST(Scale, TenThousandBlocks) {
                     {"blocks", blocks},
                     {"connections", connections},
                     {"log", {"g2500.y", "s" + std::to_string(kGains) + ".y"}}};
-  const DiagramNode d = loadDiagram(doc, "generated_10000.json", reliability_test::registry());
-  const auto model = compile(d, reliability_test::registry());
+  const DiagramNode d = loadDiagram(doc, "generated_10000.json", superblock::testing::registry());
+  const auto model = compile(d, superblock::testing::registry());
   const RunResult r = simulate(*model);
   ASSERT_TRUE(r.complete) << (r.error ? r.error->what() : "");
   EXPECT_EQ(r.rows(), 4u);
@@ -85,8 +85,8 @@ TEST(Scale, SuperblocksNestedFiftyDeep) {
                                 {{"id", "top"}, {"type", "SuperBlock"}, {"params", {{"k", 1}}}, {"diagram", level(1, kDepth)}}}},
                     {"connections", json::array({json::array({"one.y", "top.u"})})},
                     {"log", {{{"signal", "top.y"}, {"name", "y"}}, {{"signal", inner + ".g.y"}, {"name", "inner"}}}}};
-  const DiagramNode d = loadDiagram(doc, "nested_50.json", reliability_test::registry());
-  const auto model = compile(d, reliability_test::registry());
+  const DiagramNode d = loadDiagram(doc, "nested_50.json", superblock::testing::registry());
+  const auto model = compile(d, superblock::testing::registry());
   std::string deepest;
   for (const auto& b : model->blocks()) if (b.path.size() > deepest.size()) deepest = b.path;
   EXPECT_EQ(std::count(deepest.begin(), deepest.end(), '/'), kDepth) << deepest;
@@ -109,14 +109,14 @@ TEST(Scale, VeryLongNames) {
                           {{"id", id}, {"type", "Gain"}, {"params", {{"K", "k * 2"}}}}}},
               {"connections", json::array({json::array({"c.y", id + ".u"})})},
               {"log", {{{"signal", id + ".y"}, {"name", "y"}}}}};
-  const auto model = compile(loadDiagram(doc, "long.json", reliability_test::registry()), reliability_test::registry());
+  const auto model = compile(loadDiagram(doc, "long.json", superblock::testing::registry()), superblock::testing::registry());
   const RunResult r = simulate(*model);
   ASSERT_TRUE(r.complete);
   EXPECT_EQ(lastValue(r, "y"), 6.0);
 
   auto expectError = [](const json& d, ErrorCode code, const std::string& pointer) {
     try {
-      loadDiagram(d, "long.json", reliability_test::registry());
+      loadDiagram(d, "long.json", superblock::testing::registry());
       ADD_FAILURE() << "accepted: " << pointer.substr(0, 40);
     } catch (const Error& e) {
       EXPECT_EQ(e.code(), code);
@@ -133,7 +133,7 @@ TEST(Scale, VeryLongNames) {
   json ok_var = doc;  // 100 characters is muparser's limit, and fine
   ok_var["variables"] = {{std::string(100, 'k'), 3.0}};
   ok_var["blocks"][1]["params"]["K"] = std::string(100, 'k') + " * 2";
-  EXPECT_NO_THROW(loadDiagram(ok_var, "long.json", reliability_test::registry()));
+  EXPECT_NO_THROW(loadDiagram(ok_var, "long.json", superblock::testing::registry()));
 }
 
 }  // namespace

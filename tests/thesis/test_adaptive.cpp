@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "thesis_fixture.hpp"
+#include "thesis_runs.hpp"
 
 namespace {
 
@@ -16,9 +16,9 @@ using thesis_test::scenario;
 
 constexpr double kR0 = 0.5;  // fault detector threshold, Table 4-3
 
-double firstAbove(const thesis_test::Run& r, const std::string& col, double level, double t0) {
-  const auto& t = r.col("time");
-  const auto& v = r.col(col);
+double firstAbove(const thesis_test::Result& r, const std::string& col, double level, double t0) {
+  const auto& t = r.column("time");
+  const auto& v = r.column(col);
   for (std::size_t k = 0; k < t.size(); ++k)
     if (t[k] >= t0 && v[k] > level) return t[k];
   return 1e300;
@@ -28,20 +28,20 @@ double firstAbove(const thesis_test::Run& r, const std::string& col, double leve
 const double kH[2][4] = {{.00206579, .00365134, -.3178785, -.0992575},
                          {.000768645, .00068963, -.03246486, .00324069}};
 
-void expectBothCriteria(const thesis_test::Run& r) {
+void expectBothCriteria(const thesis_test::Result& r) {
   for (int i = 0; i < 2; ++i)
-    EXPECT_LT(performanceIndex(r, i).worstExcess(kCriterionFrom), 0.0) << r.dir << " output " << i;
+    EXPECT_LT(performanceIndex(r, i).worstExcess(kCriterionFrom), 0.0) << "output " << i;
 }
 
 // ---- 5.3.1 fixed plant dynamics ----
 
 TEST(Adaptive, NoChangeTracksAsNominal) {
   const auto& r = scenario("adaptive_no_change");
-  ASSERT_TRUE(r.complete()) << r.dir;
+  ASSERT_TRUE(r.complete());
   expectBothCriteria(r);
   // "Their average values remain close to the actual parameters" (Figures 5-34..5-40).
   for (int k = 0; k < 4; ++k)
-    EXPECT_NEAR(r.mean("H_estimate[" + std::to_string(k) + "]", 2.0, 10.0), kH[0][k],
+    EXPECT_NEAR(r.series("H_estimate[" + std::to_string(k) + "]").window(2.0, 10.0).mean(), kH[0][k],
                 0.15 * std::abs(kH[0][k])) << "h element " << k;
 }
 
@@ -49,15 +49,15 @@ TEST(Adaptive, DiffersFromThesisNoChangeFaultDetectorCrossesR0) {
   // Figure 5-33: r(kT) "remains at all times below the selected threshold". Ours crosses r0
   // after the abrupt reversals of our command (first near 3 s) although nothing changed.
   const auto& r = scenario("adaptive_no_change");
-  EXPECT_GT(r.max("fault_r", 0.0, 10.0), kR0);
-  EXPECT_LT(r.mean("fault_r", 2.0, 10.0), kR0) << "but not persistently";
+  EXPECT_GT(r.series("fault_r").window(0.0, 10.0).max(), kR0);
+  EXPECT_LT(r.series("fault_r").window(2.0, 10.0).mean(), kR0) << "but not persistently";
 }
 
 // ---- 5.3.3 plant parameter change ----
 
 TEST(Adaptive, ParameterChangeKeepsBothCriteria) {
   const auto& r = scenario("adaptive_parameter_change");
-  ASSERT_TRUE(r.complete()) << r.dir;
+  ASSERT_TRUE(r.complete());
   expectBothCriteria(r);
   // "The tracking performance improves dramatically" over the fixed gain (Figures 5-3/5-4).
   EXPECT_LT(performanceIndex(r, 1).finalErr(),
@@ -80,13 +80,13 @@ TEST(Adaptive, ParameterChangeEstimateMovesToMachThreeValues) {
   // its mean over 9..10 s only between -0.0307 and -0.0322 (the loop amplifies round-off).
   for (int k = 0; k < 4; ++k) {
     const std::string col = "H_estimate[" + std::to_string(k) + "]";
-    EXPECT_NEAR(r.valueAt(col, 5.99), kH[0][k], 0.05 * std::abs(kH[0][k])) << col << " before";
-    const double late = r.mean(col, 9.0, 10.0);
+    EXPECT_NEAR(r.series(col).nearest(5.99), kH[0][k], 0.05 * std::abs(kH[0][k])) << col << " before";
+    const double late = r.series(col).window(9.0, 10.0).mean();
     EXPECT_LT(std::abs(late - kH[1][k]), 0.1 * std::abs(late - kH[0][k])) << col << " after";
     EXPECT_GT(late * kH[1][k], 0.0) << col << ": h22 changes sign at Mach 0.3";
   }
   for (int k : {0, 1, 2})  // to within 15 % (h22 is ten times smaller than its noise-free jitter)
-    EXPECT_NEAR(r.mean("H_estimate[" + std::to_string(k) + "]", 9.0, 10.0), kH[1][k], 0.15 * std::abs(kH[1][k]));
+    EXPECT_NEAR(r.series("H_estimate[" + std::to_string(k) + "]").window(9.0, 10.0).mean(), kH[1][k], 0.15 * std::abs(kH[1][k]));
 }
 
 TEST(Adaptive, ParameterChangeFlaperonRateLimitingIsBrief) {
@@ -101,11 +101,11 @@ TEST(Adaptive, ParameterChangeFlaperonRateLimitingIsBrief) {
 
 TEST(AdaptiveNoise, NoChangeWithNoiseKeepsTrackingAndBiasesTheFaultSignal) {
   const auto& r = scenario("adaptive_no_change_noise_0.00181");
-  ASSERT_TRUE(r.complete()) << r.dir;
+  ASSERT_TRUE(r.complete());
   expectBothCriteria(r);
   // Figure 5-50: the mean of r(kT) shifts from about zero to about -0.5 (colored noise bias).
-  EXPECT_LT(r.mean("fault_r", 3.0, 10.0), -0.2);
-  EXPECT_GT(scenario("adaptive_no_change").mean("fault_r", 3.0, 10.0), 0.0);
+  EXPECT_LT(r.series("fault_r").window(3.0, 10.0).mean(), -0.2);
+  EXPECT_GT(scenario("adaptive_no_change").series("fault_r").window(3.0, 10.0).mean(), 0.0);
 }
 
 TEST(AdaptiveNoise, DiffersFromThesisUnscaledHoldsAndScaledDegrades) {
@@ -125,7 +125,7 @@ TEST(AdaptiveNoise, DiffersFromThesisUnscaledHoldsAndScaledDegrades) {
 TEST(AdaptiveNoise, DiffersFromThesisScaledAtHigherNoise) {
   // Thesis: still satisfactory at 0.00573 with SF = 100. Ours: gamma holds, pitch rate fails late.
   const auto& r = scenario("adaptive_parameter_change_noise_0.00573_scaled");
-  ASSERT_TRUE(r.complete()) << r.dir;
+  ASSERT_TRUE(r.complete());
   EXPECT_LT(performanceIndex(r, 0).worstExcess(kCriterionFrom), 0.0);
   EXPECT_GT(performanceIndex(r, 1).firstViolation(kCriterionFrom), 7.0);
   EXPECT_LT(performanceIndex(r, 1).firstViolation(kCriterionFrom), 10.0);

@@ -7,7 +7,7 @@
 //              saturation.
 #include <gtest/gtest.h>
 
-#include "thesis_fixture.hpp"
+#include "thesis_runs.hpp"
 
 namespace {
 
@@ -15,14 +15,14 @@ using thesis_test::kCriterionFrom;
 using thesis_test::performanceIndex;
 using thesis_test::scenario;
 
-double flaperonAtLimit(const thesis_test::Run& r) {
+double flaperonAtLimit(const thesis_test::Result& r) {
   return r.metrics("ac/flaperon/monitor").at("time_at_position_limit").get<double>();
 }
 
 TEST(AppendixD, ClippedGammaCommandTracksWell) {
   const auto& r = scenario("decoupled_gamma_clipped");
-  ASSERT_TRUE(r.complete()) << r.dir;
-  EXPECT_DOUBLE_EQ(r.maxAbs("command[0]"), 2.0) << "the clip is active";
+  ASSERT_TRUE(r.complete());
+  EXPECT_DOUBLE_EQ(r.series("command[0]").maxAbs(), 2.0) << "the clip is active";
   for (int i = 0; i < 2; ++i)
     EXPECT_LT(performanceIndex(r, i).worstExcess(kCriterionFrom), 0.0) << "output " << i;
   EXPECT_EQ(flaperonAtLimit(r), 0.0);
@@ -30,10 +30,10 @@ TEST(AppendixD, ClippedGammaCommandTracksWell) {
 
 TEST(AppendixD, ZeroGammaCommandSaturatesTheFlaperonWithoutIntlim) {
   const auto& r = scenario("decoupled_gamma_zero_no_intlim");
-  ASSERT_TRUE(r.complete()) << r.dir;
-  EXPECT_EQ(r.maxAbs("command[0]"), 0.0);
+  ASSERT_TRUE(r.complete());
+  EXPECT_EQ(r.series("command[0]").maxAbs(), 0.0);
   // Gamma stays near its zero command (D-9): within 15 % of the original command's peak.
-  EXPECT_LT(r.maxAbs("response[0]"), 0.15 * scenario("fixed_gain_parameter_change").maxAbs("command[0]"));
+  EXPECT_LT(r.series("response[0]").maxAbs(), 0.15 * scenario("fixed_gain_parameter_change").series("command[0]").maxAbs());
   EXPECT_GT(flaperonAtLimit(r), 0.5) << "the flaperon at its position limit (D-15)";
   // The pitch-rate "short period of instability" while it is there (D-11, D-12).
   EXPECT_GT(performanceIndex(r, 1).worstExcess(kCriterionFrom), 0.0);
@@ -50,8 +50,8 @@ TEST(AppendixD, IntlimShortensTheSaturationAndImprovesTracking) {
 
 TEST(AppendixD, ZeroPitchRateCommandTracksWithBriefSaturation) {
   const auto& r = scenario("decoupled_q_zero_intlim");
-  ASSERT_TRUE(r.complete()) << r.dir;
-  EXPECT_EQ(r.maxAbs("command[1]"), 0.0);
+  ASSERT_TRUE(r.complete());
+  EXPECT_EQ(r.series("command[1]").maxAbs(), 0.0);
   const auto gamma = performanceIndex(r, 0);
   EXPECT_LT(gamma.finalErr(), 0.6 * gamma.finalLim()) << "gamma tracking good (D-26)";
   const double t = flaperonAtLimit(r);

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "thesis_fixture.hpp"
+#include "thesis_runs.hpp"
 
 namespace {
 
@@ -27,17 +27,18 @@ std::vector<std::vector<double>> readCsv(const std::filesystem::path& p, std::st
 }
 
 TEST(CommandManeuver, ShippedCsvIsTheModelAircraftOutput) {
-  const thesis_test::Run r = thesis_test::runDiagram("model_aircraft.json");
-  ASSERT_EQ(r.exit_code, 0);
+  const thesis_test::Result r = thesis_test::runDiagram("model_aircraft.json");
+  ASSERT_TRUE(r.complete()) << (r.error() ? r.error()->what() : "");
   std::string header;
   const auto rows = readCsv(thesis_test::thesisDir() / "data" / "command_maneuver.csv", header);
   EXPECT_EQ(header, "time,gamma_cmd_deg,q_cmd_deg_s");
-  ASSERT_EQ(rows.size(), r.col("time").size());
+  const std::vector<double> gamma = r.column("gamma_cmd_deg"), q = r.column("q_cmd_deg_s");
+  ASSERT_EQ(rows.size(), r.time().size());
   EXPECT_DOUBLE_EQ(rows.back()[0], 10.0);
   for (std::size_t k = 0; k < rows.size(); ++k) {
-    EXPECT_DOUBLE_EQ(rows[k][0], r.col("time")[k]);
-    EXPECT_NEAR(rows[k][1], r.col("gamma_cmd_deg")[k], 1e-12) << "t = " << rows[k][0];
-    EXPECT_NEAR(rows[k][2], r.col("q_cmd_deg_s")[k], 1e-12) << "t = " << rows[k][0];
+    EXPECT_DOUBLE_EQ(rows[k][0], r.time()[k]);
+    EXPECT_NEAR(rows[k][1], gamma[k], 1e-12) << "t = " << rows[k][0];
+    EXPECT_NEAR(rows[k][2], q[k], 1e-12) << "t = " << rows[k][0];
   }
 }
 

@@ -13,7 +13,7 @@
 
 #include <cmath>
 
-#include "thesis_fixture.hpp"
+#include "thesis_runs.hpp"
 
 namespace {
 
@@ -24,7 +24,7 @@ using thesis_test::scenario;
 
 TEST(FixedGain, ParameterChangeKeepsGammaButViolatesPitchRate) {
   const auto& r = scenario("fixed_gain_parameter_change");
-  ASSERT_TRUE(r.complete()) << r.dir;
+  ASSERT_TRUE(r.complete());
   const auto gamma = performanceIndex(r, 0), q = performanceIndex(r, 1);
   EXPECT_LT(gamma.worstExcess(kCriterionFrom), 0.0) << "gamma criterion (Figure 5-2)";
   EXPECT_LT(gamma.finalErr(), 0.5 * gamma.finalLim());
@@ -50,10 +50,10 @@ class FixedGainNoise : public ::testing::TestWithParam<const char*> {};
 TEST_P(FixedGainNoise, RaisesSurfaceRateActivity) {
   const auto& clean = scenario("fixed_gain_parameter_change");
   const auto& noisy = scenario(GetParam());
-  ASSERT_TRUE(noisy.complete()) << noisy.dir;
+  ASSERT_TRUE(noisy.complete());
   for (int i = 0; i < 2; ++i) {
     const std::string col = "surface_rates[" + std::to_string(i) + "]";
-    EXPECT_GT(noisy.rms(col, 0.5, 10.0), 4.0 * clean.rms(col, 0.5, 10.0)) << col;
+    EXPECT_GT(noisy.series(col).window(0.5, 10.0).rms(), 4.0 * clean.series(col).window(0.5, 10.0).rms()) << col;
   }
 }
 

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <set>
 
-#include "thesis_fixture.hpp"
+#include "thesis_runs.hpp"
 
 namespace {
 
@@ -37,8 +37,7 @@ TEST(Scenarios, EachExtendsTheClosedLoopWithVariablesOnly) {
 TEST(Scenarios, EveryScenarioRunsTenSeconds) {
   for (const char* name : kScenarios) {
     const auto& r = thesis_test::scenario(name);
-    EXPECT_EQ(r.exit_code, 0) << name << " " << r.dir;
-    EXPECT_TRUE(r.complete()) << name;
+    EXPECT_TRUE(r.complete()) << name << ": " << (r.error() ? r.error()->what() : "");
     EXPECT_DOUBLE_EQ(r.tEnd(), 10.0) << name;
   }
 }
@@ -48,17 +47,17 @@ TEST(Scenarios, ChangePastTheEndIsTheNoChangeRun) {
   const auto& none = thesis_test::scenario("adaptive_no_change");
   ASSERT_EQ(moved.columns, none.columns);
   for (const char* col : {"response[0]", "response[1]", "surfaces[1]", "H_estimate[2]", "fault_r"})
-    EXPECT_EQ(moved.col(col), none.col(col)) << col;
+    EXPECT_EQ(moved.column(col), none.column(col)) << col;
   const auto& changed = thesis_test::scenario("adaptive_parameter_change");
-  EXPECT_NE(changed.col("response[1]"), none.col("response[1]"));
-  EXPECT_EQ(changed.valueAt("condition", 5.99), 0.0);
-  EXPECT_EQ(changed.valueAt("condition", 6.0), 1.0);
+  EXPECT_NE(changed.column("response[1]"), none.column("response[1]"));
+  EXPECT_EQ(changed.series("condition").nearest(5.99), 0.0);
+  EXPECT_EQ(changed.series("condition").nearest(6.0), 1.0);
 }
 
 TEST(Scenarios, NoiseSeedChangesTheNoiseNotItsEffect) {
   const auto& a = thesis_test::scenario("fixed_gain_parameter_change_noise_0.0573");
   const auto& b = thesis_test::scenario("fixed_gain_parameter_change_noise_0.0573", {{"noise_seed", "2"}});
-  EXPECT_NE(a.col("measured[0]"), b.col("measured[0]"));
+  EXPECT_NE(a.column("measured[0]"), b.column("measured[0]"));
   const auto ia = thesis_test::performanceIndex(a, 0), ib = thesis_test::performanceIndex(b, 0);
   EXPECT_NEAR(ia.finalErr(), ib.finalErr(), 0.3 * ia.finalErr());
 }

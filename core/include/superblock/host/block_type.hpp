@@ -45,7 +45,8 @@ struct BlockTypeInfo {
 };
 
 // The registry's entry of a declaration: every field derived from it. Error(Plugin) when the
-// declaration's example is not a JSON object or a feedthrough pair names no declared port.
+// declaration's example is not a JSON object, or a feedthrough pair or a sameWidthAs names no
+// declared port.
 BlockTypeInfo describe(detail::DeclaredType declared);
 
 // The metadata as JSON (everything but the factory), as printed by `superblock blocks --json`.

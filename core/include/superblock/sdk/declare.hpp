@@ -197,11 +197,16 @@ class Declaration {
     return *this;
   }
   Declaration& unit(std::string u) { return spec("unit").unit = std::move(u), *this; }
-  Declaration& above(double v) { return limit(&ParamSpec::min, v, true); }
-  Declaration& atLeast(double v) { return limit(&ParamSpec::min, v, false); }
-  Declaration& below(double v) { return limit(&ParamSpec::max, v, true); }
-  Declaration& atMost(double v) { return limit(&ParamSpec::max, v, false); }
-  Declaration& choices(std::vector<std::string> c) { return spec("choices").choices = std::move(c), *this; }
+  Declaration& above(double v) { return limit("above", &ParamSpec::min, v, true); }
+  Declaration& atLeast(double v) { return limit("atLeast", &ParamSpec::min, v, false); }
+  Declaration& below(double v) { return limit("below", &ParamSpec::max, v, true); }
+  Declaration& atMost(double v) { return limit("atMost", &ParamSpec::max, v, false); }
+  Declaration& choices(std::vector<std::string> c) {
+    ParamSpec& s = spec("choices");
+    if (s.kind != ParamKind::String) detail::declarationError(t_.type, "choices() applies to a std::string parameter");
+    s.choices = std::move(c);
+    return *this;
+  }
   // The string parameter names a file, resolved relative to the diagram that wrote it.
   Declaration& file() {
     ParamSpec& s = spec("file");
@@ -325,8 +330,10 @@ class Declaration {
     if (last_ != Last::Param) detail::declarationError(t_.type, std::string(what) + "() follows a parameter");
     return rules_->params.back().spec;
   }
-  Declaration& limit(std::optional<double> ParamSpec::*bound, double v, bool exclusive) {
-    ParamSpec& s = spec("a limit");
+  Declaration& limit(const char* what, std::optional<double> ParamSpec::*bound, double v, bool exclusive) {
+    ParamSpec& s = spec(what);
+    if (s.kind != ParamKind::Scalar && s.kind != ParamKind::Integer && s.kind != ParamKind::Vector && s.kind != ParamKind::Matrix)
+      detail::declarationError(t_.type, std::string(what) + "() applies to a numeric parameter");
     s.*bound = v;
     (bound == &ParamSpec::min ? s.min_exclusive : s.max_exclusive) = exclusive;
     return *this;
