@@ -33,11 +33,18 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 # binary-incompatible change to the SDK (core/include/superblock/sdk).
 set(SUPERBLOCK_PLUGIN_API 2)
 include(cmake/SuperblockPlugin.cmake)
+include(cmake/SuperblockPch.cmake)
+include(cmake/SuperblockInstall.cmake)
 
 add_subdirectory(core)
 add_subdirectory(blocks)
 add_subdirectory(plugins)
 add_subdirectory(runner)
+
+# What running a diagram needs, and nothing else (quickstart.sh run builds this target): the CLI,
+# the MAT-file module and every in-tree plugin.
+get_property(_superblock_plugins GLOBAL PROPERTY SUPERBLOCK_PLUGIN_TARGETS)
+add_custom_target(superblock_runtime DEPENDS superblock superblock_mat ${_superblock_plugins})
 
 if(SUPERBLOCK_BUILD_TESTS)
   enable_testing()

@@ -15,9 +15,8 @@ class RateLimiter final : public Block {
                "Follows its input with a bounded slope: the output rises at most `rising` and falls "
                "at most `falling` units per second (both magnitudes >= 0, scalar or per element), "
                "measured from the output at the previous major step (kept internally). The first output equals u.")
-        .param("rising", &RateLimiter::rising_in_, required, "maximum rate of increase, units of u per second").unit("1/s")
+        .param("rising", &RateLimiter::rising_in_, required, "maximum rate of increase, units of u per second")
         .param("falling", &RateLimiter::falling_in_, required, "maximum rate of decrease (a magnitude), units of u per second")
-        .unit("1/s")
         .input("u", "input")
         .output("y", "rate-limited input")
         .feedthrough("y", "u")

@@ -23,15 +23,14 @@ target_link_libraries(superblock_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Qt6::Core
   PRIVATE Boost::headers muparser::muparser)
 target_link_libraries(superblock_core PRIVATE ${CMAKE_DL_LIBS})
+superblock_pch(superblock_core)
 # Calls inside the library go direct, not through the PLT (GCC's default allows interposing
 # every exported function; clang's does not).
 target_compile_options(superblock_core PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)
 target_compile_definitions(superblock_core PRIVATE
   SUPERBLOCK_PLUGIN_RELDIR="${SUPERBLOCK_PLUGIN_RELDIR}"
   SUPERBLOCK_CXX_COMPILER="${CMAKE_CXX_COMPILER}")
-install(TARGETS superblock_core EXPORT SuperblockTargets
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+superblock_install(superblock_core DESTINATION ${CMAKE_INSTALL_LIBDIR} EXPORT SuperblockTargets)
 install(DIRECTORY include/superblock DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} PATTERN "*.in" EXCLUDE)
 
 # MAT-file output (--format mat) through Debian's libmatio, in a module the core loads on first
@@ -43,7 +42,10 @@ target_link_libraries(superblock_mat PRIVATE superblock_core PkgConfig::matio)
 set_target_properties(superblock_mat PROPERTIES PREFIX "lib" OUTPUT_NAME superblock_mat
   LIBRARY_OUTPUT_DIRECTORY "${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/superblock"
   INSTALL_RPATH "$ORIGIN/..")
-install(TARGETS superblock_mat LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/superblock)
+superblock_install(superblock_mat DESTINATION ${CMAKE_INSTALL_LIBDIR}/superblock)
+
+# The test kit for plugin authors (superblock/testing.hpp), installed as Superblock::testing.
+add_subdirectory(testing)
 
 # The analysis tools (linearize, analyze): a separate library on top of the core.
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/analysis/CMakeLists.txt")

@@ -25,9 +25,15 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 jobs="$(nproc)"
-echo "==> configuring and building (build/, $jobs jobs)"
 cmake --preset default
-cmake --build --preset default -j "$jobs"
+if [ "$mode" = run ]; then
+  # Only what running a diagram needs: the CLI and the plugins (target superblock_runtime).
+  echo "==> building the CLI and the plugins (build/, $jobs jobs)"
+  cmake --build --preset default -j "$jobs" --target superblock_runtime
+else
+  echo "==> building everything (build/, $jobs jobs)"
+  cmake --build --preset default -j "$jobs"
+fi
 
 if [ "$mode" = run ]; then
   flagship=diagrams/thesis/scenarios/adaptive_parameter_change.json

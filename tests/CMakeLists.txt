@@ -1,7 +1,8 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Helpers shared by several test areas (the heap-allocation counter).
+# Helpers shared by several test areas (the heap-allocation counter, the thesis tables); every
+# test links the test kit (superblock/testing.hpp, Superblock::testing).
 set(SUPERBLOCK_TEST_SUPPORT "${CMAKE_CURRENT_SOURCE_DIR}/support")
 
 # superblock_add_test(<name> SOURCES <src>... [LIBS <lib>...] [PLUGINS <target>...] [PROPERTIES <ctest props>...])
@@ -10,21 +11,26 @@ set(SUPERBLOCK_TEST_SUPPORT "${CMAKE_CURRENT_SOURCE_DIR}/support")
 function(superblock_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;PLUGINS;PROPERTIES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE superblock_core GTest::gtest GTest::gtest_main ${ARG_LIBS})
+  target_link_libraries(${name} PRIVATE superblock_core superblock_testing GTest::gtest GTest::gtest_main ${ARG_LIBS})
   target_include_directories(${name} PRIVATE "${SUPERBLOCK_TEST_SUPPORT}")
+  superblock_pch_reuse(${name} superblock_test_pch)
   target_compile_definitions(${name} PRIVATE
     SUPERBLOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SUPERBLOCK_BINARY_DIR="${PROJECT_BINARY_DIR}"
     SUPERBLOCK_PLUGIN_DIR="${SUPERBLOCK_PLUGIN_OUTPUT_DIR}"
     SUPERBLOCK_CLI="$<TARGET_FILE:superblock>")
-  foreach(p IN LISTS ARG_PLUGINS)  # WIP (SDK conversion): plugins not yet converted are skipped
-    if(TARGET ${p})
-      add_dependencies(${name} ${p})
-    endif()
-  endforeach()
+  if(ARG_PLUGINS)
+    add_dependencies(${name} ${ARG_PLUGINS})
+  endif()
   gtest_discover_tests(${name} WORKING_DIRECTORY "${PROJECT_BINARY_DIR}" DISCOVERY_TIMEOUT 60
     PROPERTIES ${ARG_PROPERTIES})
 endfunction()
+
+# The test executables' one precompiled header (GoogleTest on top of the common ones).
+# An executable like them, so its flags are theirs (-fPIE, not a library's -fPIC).
+add_executable(superblock_test_pch "${CMAKE_CURRENT_SOURCE_DIR}/support/pch_anchor.cpp")
+target_link_libraries(superblock_test_pch PRIVATE superblock_core superblock_testing GTest::gtest GTest::gtest_main)
+superblock_pch(superblock_test_pch <gtest/gtest.h>)
 
 file(GLOB _areas LIST_DIRECTORIES true "${CMAKE_CURRENT_SOURCE_DIR}/*")
 foreach(area IN LISTS _areas)

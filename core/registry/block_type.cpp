@@ -2,6 +2,7 @@
 // metrics derived from the declared rules, so nothing about a block type is written twice.
 #include "superblock/host/block_type.hpp"
 
+#include "load/units.hpp"
 #include "superblock/host/registry.hpp"
 #include "superblock/sdk/plugin.hpp"
 
@@ -37,6 +38,25 @@ std::string feedEnd(const std::string& name, const std::vector<detail::PortRule>
   for (const detail::PortRule& r : rules)
     if (r.name == name) return r.count ? "every " + portName(r) : portName(r);
   detail::declarationError(type, "feedthrough names '" + name + "', which is not a declared port");
+}
+
+// sameWidthAs(name): a declared port, or a port of a variadic list (u1, u2, ...); ports the
+// instance names itself cannot be told.
+void checkSameWidth(const detail::TypeRules& r, const std::string& type) {
+  auto declared = [&r](const std::string& name) {
+    for (const auto* list : {&r.inputs, &r.outputs})
+      for (const detail::PortRule& p : *list) {
+        if (p.from || (!p.count && p.name == name)) return true;
+        if (p.count && name.size() > p.name.size() && name.starts_with(p.name) &&
+            name.find_first_not_of("0123456789", p.name.size()) == std::string::npos)
+          return true;
+      }
+    return false;
+  };
+  for (const auto* list : {&r.inputs, &r.outputs})
+    for (const detail::PortRule& p : *list)
+      if (!p.same_as.empty() && !declared(p.same_as))
+        detail::declarationError(type, "sameWidthAs names '" + p.same_as + "', which is not a declared port");
 }
 
 std::string feedthroughDoc(const detail::TypeRules& r, const std::string& type) {
@@ -79,9 +99,14 @@ BlockTypeInfo describe(detail::DeclaredType d) {
   info.doc = std::move(d.doc);
   info.sample_time = d.sample_time;
   const detail::TypeRules& r = *d.rules;
-  for (const detail::ParamRule& p : r.params) info.params.push_back(p.spec);
+  for (const detail::ParamRule& p : r.params) {
+    // A declared unit that does not parse is the plugin's error, at registration, not in a diagram.
+    if (!p.spec.unit.empty()) units::parse(p.spec.unit, {}, "'" + p.spec.name + "' of " + info.type, ErrorCode::Plugin);
+    info.params.push_back(p.spec);
+  }
   info.inputs = portDocs(r.inputs);
   info.outputs = portDocs(r.outputs);
+  checkSameWidth(r, info.type);
   info.feedthrough = feedthroughDoc(r, info.type);
   info.states = statesDoc(r);
   for (const detail::MetricRule& m : r.metrics) info.metrics.push_back({m.name, m.doc, m.when_doc});

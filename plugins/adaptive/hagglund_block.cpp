@@ -92,22 +92,22 @@ class HagglundBlock final : public Block, public InternalState {
         .feedthrough(all)  // the estimate at k uses y(k)
         .metric("max_r", "largest fault statistic after switch-on (null before)",
                 [](const H& b) { return finiteOrNull(b.max_r_); })
-        .when("once initialized", ran)
+        .when("the run initialized the block", ran)
         .metric("first_fault_time", "first time r >= r0 after switch-on, null when none",
                 [](const H& b) { return b.first_fault_time_ >= 0.0 ? nlohmann::json(b.first_fault_time_) : nlohmann::json(nullptr); })
-        .when("once initialized", ran)
+        .when("the run initialized the block", ran)
         .metric("fault_count", &H::fault_count_, "number of times r crossed r0 upwards")
-        .when("once initialized", ran)
+        .when("the run initialized the block", ran)
         .metric("H", "final filtered estimate (outputs x outputs)", [](const H& b) { return matrixJson(b.id_->H()); })
-        .when("once initialized", ran)
+        .when("the run initialized the block", ran)
         .metric("theta", "final raw estimate of B1", [](const H& b) { return matrixJson(b.id_->rawB1()); })
-        .when("once initialized", ran)
+        .when("the run initialized the block", ran)
         .metric("health",
                 "updates, skipped_updates (refused to keep P positive definite), no_information, fault_additions, "
                 "min_d/max_d of the U-D factor, condition (of P at the end), plant_rejections (non-finite A, B), "
                 "filter_holds",
                 [](const H& b) { return b.health(); })
-        .when("once initialized", ran)
+        .when("the run initialized the block", ran)
         .sampleTime(SampleTimeRule::Discrete)
         .example(R"({"id": "adapt", "sample_time": 0.01, "params": {"mode": "b1", "scale_factor": 100, "switch_on": 2.0}})");
   }

@@ -36,16 +36,16 @@ class PerformanceIndexBlock final : public Block, public InternalState {
         .sameWidthAs("y_model")
         .feedthrough(all)
         .metric("error", "final average absolute error per output", [](const P& b) { return vectorJson(b.pindx_->error()); })
-        .when("once initialized", ran)
+        .when("the run initialized the block", ran)
         .metric("limit", "final average allowed error per output", [](const P& b) { return vectorJson(b.pindx_->limit()); })
-        .when("once initialized", ran)
+        .when("the run initialized the block", ran)
         .metric("met", "per output: error <= limit",
                 [](const P& b) {
                   nlohmann::json met = nlohmann::json::array();
                   for (Eigen::Index i = 0; i < b.pindx_->error().size(); ++i) met.push_back(b.pindx_->met(static_cast<int>(i)));
                   return met;
                 })
-        .when("once initialized", ran)
+        .when("the run initialized the block", ran)
         .sampleTime(SampleTimeRule::Discrete)
         .example(R"({"id": "pindx", "sample_time": 0.01})");
   }

@@ -47,18 +47,18 @@ class PorterPIBlock final : public Block {
         .discreteStates("the error integral Z (m)", m)
         .metric("gain_rejections", "H values rejected as singular, ill-conditioned or not finite",
                 [](const PorterPIBlock& b) { return nlohmann::json(b.pi_->rejections()); })
-        .when("once initialized", ran)
+        .when("the run initialized the block", ran)
         .metric("intlim_time", "seconds during which INTLIM held the integrator",
                 [](const PorterPIBlock& b) { return nlohmann::json(static_cast<double>(b.pi_->heldSteps()) * b.cfg_.T); })
-        .when("once initialized", ran)
+        .when("the run initialized the block", ran)
         .metric("intlim_steps", "samples during which INTLIM held the integrator",
                 [](const PorterPIBlock& b) { return nlohmann::json(b.pi_->heldSteps()); })
-        .when("once initialized", ran)
+        .when("the run initialized the block", ran)
         .metric("K1", "proportional gain matrix at the end of the run",
                 [](const PorterPIBlock& b) { return matrixJson(b.pi_->K1()); })
-        .when("once initialized", ran)
+        .when("the run initialized the block", ran)
         .metric("Z", "error integral at the end of the run", [](const PorterPIBlock& b) { return vectorJson(b.pi_->Z()); })
-        .when("once initialized", ran)
+        .when("the run initialized the block", ran)
         .sampleTime(SampleTimeRule::Discrete)
         .example(R"({"id": "law", "sample_time": 0.01, "params": {"sigma": [0.3, 0.7], "rho": 0.8, "intlim": true}})");
   }

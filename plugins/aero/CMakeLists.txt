@@ -9,5 +9,5 @@ superblock_add_plugin(superblock_aero NAME aero VERSION 0.1.0
     rate_canceller.cpp
     actuator_monitor.cpp
   KERNELS kernels/airframe.hpp kernels/actuator.hpp kernels/schedule.hpp)
-install(TARGETS superblock_aero LIBRARY DESTINATION ${SUPERBLOCK_PLUGIN_INSTALL_DIR})
+superblock_install(superblock_aero DESTINATION ${SUPERBLOCK_PLUGIN_INSTALL_DIR})
 target_link_libraries(superblock_aero PRIVATE superblock_lti)

@@ -58,7 +58,7 @@ class ActuatorMonitor final : public Block, public GeneratesCode {
                  {"time_at_rate_limit", &ActuatorMonitor::time_rate_, "time moving at the rate limit (s)"}};
     for (const auto& s : stats)
       d.metric(s.name, s.doc, [v = s.value](const ActuatorMonitor& b) { return perElement(b.*v); })
-          .when("after the first major step", [](const ActuatorMonitor& b) { return b.started_; });
+          .when("the run took a major step", [](const ActuatorMonitor& b) { return b.started_; });
     return d;
   }
 

@@ -5,7 +5,7 @@
 
 #include <sstream>
 
-#include "authoring_fixture.hpp"
+#include "shipped_diagrams.hpp"
 #include "load/loader_json.hpp"
 #include "load/simulation.hpp"
 #include "superblock/host/diagram.hpp"
@@ -44,7 +44,7 @@ std::vector<Block> jsonBlocks(const std::string& markdown) {
 }  // namespace
 
 TEST(FormatDoc, EveryJsonBlockParsesAndEveryWholeDiagramLoads) {
-  const std::vector<Block> blocks = jsonBlocks(readFile(source("docs/format.md")));
+  const std::vector<Block> blocks = jsonBlocks(readText(source("docs/format.md")));
   ASSERT_GE(blocks.size(), 5u);
   std::size_t diagrams = 0;
   for (const Block& b : blocks) {
@@ -70,7 +70,7 @@ TEST(FormatDoc, EveryJsonBlockParsesAndEveryWholeDiagramLoads) {
 }
 
 TEST(FormatDoc, SimulationTableHasEveryKeyWithItsDefault) {
-  const std::string md = readFile(source("docs/format.md"));
+  const std::string md = readText(source("docs/format.md"));
   for (const auto& k : superblock::detail::simulationKeys()) {
     const std::string row = "| `" + k.name + "` | ";
     const auto at = md.find(row);

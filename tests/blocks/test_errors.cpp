@@ -148,9 +148,9 @@ TEST(Errors, OtherPortSignatures) {
   // Demux widths that do not add up to the input.
   expectWidthError(fed(constant(json::parse("[1, 2, 3]")), blockOf("Demux", {{"widths", json::parse("[2, 2]")}})),
                    {"input 'u'", "width 3", "width 4"});
-  // StateSpace input of the wrong width names B.
+  // StateSpace input of the wrong width names B, and the block and port that produce the signal.
   expectWidthError(fed(constant(json::parse("[1, 2]")), blockOf("StateSpace", {{"A", -1}, {"B", 1}, {"C", 1}})),
-                   {"input 'u'", "B is 1x1"});
+                   {"input 'u'", "B is 1x1 and D is 1x1 ('u' is fed by 'src.y')"});
   // A TransferFunction has scalar ports (the declared widths, whatever its realisation).
   expectWidthError(fed(constant(json::parse("[1, 2]")), blockOf("TransferFunction", {{"num", 1}, {"den", json::parse("[1, 2, 3]")}})),
                    {"input 'u' is fed a signal of width 2 but needs width 1: 'u' is a scalar"});

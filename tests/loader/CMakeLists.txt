@@ -1,7 +1,6 @@
 superblock_add_test(test_loader
   SOURCES test_json.cpp test_variables.cpp test_params.cpp test_structure.cpp test_superblock.cpp
-          test_extends.cpp test_simulation.cpp test_units.cpp loader_fixture.cpp
-  PLUGINS superblock_std superblock_aero superblock_adaptive)
+          test_extends.cpp test_simulation.cpp test_units.cpp)
 target_compile_definitions(test_loader PRIVATE
   LOADER_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 # The loader's host-internal modules, tested directly: the table of simulation keys

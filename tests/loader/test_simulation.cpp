@@ -4,7 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "load/simulation.hpp"
-#include "loader_fixture.hpp"
+#include "loader_blocks.hpp"
 #include "superblock/host/engine.hpp"
 #include "superblock/host/model.hpp"
 
@@ -20,7 +20,7 @@ DiagramNode withSimulation(const std::string& section, const LoadOptions& option
 }
 
 Error loadError(const std::string& section, ErrorCode code) {
-  return expectError([&] { withSimulation(section); }, code);
+  return errorOf([&] { withSimulation(section); }, code);
 }
 
 // Error::what() (file, pointer and message) of loading `section`, or "loaded".
@@ -87,7 +87,7 @@ TEST(SimulationKeys, MessagesGiveTheRuleAndWhatTheKeyIs) {
             "unknown solver 'Euler'; did you mean 'euler'?; expected rk4, euler or dopri5");
   LoadOptions o;
   o.t_final = 0.0;
-  EXPECT_EQ(expectError([&] { withSimulation("{}", o); }, ErrorCode::Usage).message(),
+  EXPECT_EQ(errorOf([&] { withSimulation("{}", o); }, ErrorCode::Usage).message(),
             "--t-final: simulation.t_final must be > 0, got 0 (end time, s; a multiple of step)");
   // --seed takes any 64-bit seed (a sweep derives them): the 9e15 bound is on written numbers only.
   o = {};
@@ -105,7 +105,7 @@ TEST(SimulationKeys, TimesAreOnTheStepGridWhenLoaded) {
             "simulation.log_interval 0.015 is not a positive integer multiple of the base step 0.01");
   LoadOptions o;
   o.t_final = 0.0015;
-  EXPECT_EQ(expectError([&] { withSimulation("{}", o); }, ErrorCode::SampleTime).where().pointer,
+  EXPECT_EQ(errorOf([&] { withSimulation("{}", o); }, ErrorCode::SampleTime).where().pointer,
             "/simulation/t_final");
   EXPECT_EQ(loadError(R"({"t_final": 1e10})", ErrorCode::ParamValue).message(),
             "simulation.t_final / simulation.step is too large (1e+13 steps, at most 1e+12)");

@@ -5,6 +5,7 @@
 
 #include "cli_helpers.hpp"
 #include "superblock/host/plugin_loader.hpp"
+#include "superblock/sdk/api.hpp"
 #include "superblock/sdk/error.hpp"
 
 namespace {
@@ -92,7 +93,7 @@ TEST(PluginLoading, BlocksListsWhatLoadedAndWarnsAboutTheRestOnStderr) {
 
 TEST(PluginLoading, WrongApiVersionIsRefusedBeforeLoading) {
   expectWarningAndStdRun("wrong_api",
-                         "plugin 'fixture_wrong_api' was built for plugin API 99, this Superblock provides API 1; "
+                         "plugin 'fixture_wrong_api' was built for plugin API 99, this Superblock provides API " + std::to_string(superblock::kPluginApiVersion) + "; "
                          "rebuild the plugin (its block types are not available: FixtureWrongApi)");
 }
 
@@ -142,7 +143,7 @@ TEST(PluginLoading, DuplicateBlockTypeNamesBothPlugins) {
   EXPECT_EQ(before.exit_code, 2) << before.output;
   const std::string reason = "plugin 'std' declares block type 'Gain', already provided by plugin 'fixture_duplicate'";
   const std::string warning = "superblock: warning: plugin not loaded: " + kStd + ": " + reason +
-                              " (its block types are not available: Constant, Step, Sine, ";
+                              " (its block types are not available: Constant, Demux, Discr";
   EXPECT_EQ(before.output.substr(0, warning.size()), warning) << before.output;
   const std::string error = "\nsuperblock: error: " + diagram + ": /blocks/0/type: block 'k': block type 'Constant' "
                             "is not available: its plugin " + kStd + " failed to load: " + reason + "\n";
@@ -170,7 +171,7 @@ TEST(PluginLoading, TheEnvironmentPathIsSearchedAndAMissingFolderInItIsAWarning)
   EXPECT_EQ(r.output,
             "superblock: warning: SUPERBLOCK_PLUGIN_PATH entry '/nonexistent/env-plugins' is not a folder; skipped\n"
             "superblock: warning: plugin not loaded: " + library("wrong_api") +
-                ": plugin 'fixture_wrong_api' was built for plugin API 99, this Superblock provides API 1; "
+                ": plugin 'fixture_wrong_api' was built for plugin API 99, this Superblock provides API " + std::to_string(superblock::kPluginApiVersion) + "; "
                 "rebuild the plugin (its block types are not available: FixtureWrongApi)\n");
 }
 

@@ -35,7 +35,7 @@ struct ParamSpec {
   std::string name;
   ParamKind kind = ParamKind::Scalar;
   nlohmann::json default_value;       // null: required
-  std::string unit;                   // e.g. "s", "rad/s", "deg"; empty when dimensionless
+  std::string unit;                   // e.g. "s", "rad/s", "deg"; empty: not declared (never checked)
   std::string doc;                    // one line
   std::vector<std::string> choices;   // allowed values for String parameters, empty = any
   // Limits of a numeric parameter, checked for every element; exclusive: > / < instead of >= / <=.

@@ -1,0 +1,26 @@
+# Precompiled headers for the Superblock build (not installed): Eigen, nlohmann-json, Qt's core
+# string types, GoogleTest and the standard headers are parsed once per target instead of once per
+# translation unit, since nearly every source reaches them through the SDK headers.
+# docs/performance.md has the measured effect. -DSUPERBLOCK_PCH=OFF builds without them (to check
+# that every file includes what it uses).
+option(SUPERBLOCK_PCH "Precompile the third-party and standard headers" ON)
+
+set(SUPERBLOCK_PCH_HEADERS
+  <algorithm> <cmath> <cstdint> <filesystem> <fstream> <functional> <map> <memory> <optional>
+  <set> <sstream> <stdexcept> <string> <vector>
+  <Eigen/Dense> <nlohmann/json.hpp>)
+
+# superblock_pch(<target> [<header>...]): the target precompiles the common headers and these.
+function(superblock_pch target)
+  if(SUPERBLOCK_PCH)
+    target_precompile_headers(${target} PRIVATE ${SUPERBLOCK_PCH_HEADERS} ${ARGN})
+  endif()
+endfunction()
+
+# superblock_pch_reuse(<target> <from>): the target uses <from>'s precompiled header (same flags:
+# the test executables share one).
+function(superblock_pch_reuse target from)
+  if(SUPERBLOCK_PCH)
+    target_precompile_headers(${target} REUSE_FROM ${from})
+  endif()
+endfunction()
