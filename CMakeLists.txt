@@ -33,7 +33,7 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 # binary-incompatible change to the SDK (core/include/superblock/sdk).
 set(SUPERBLOCK_PLUGIN_API 2)
 include(cmake/SuperblockPlugin.cmake)
-include(cmake/SuperblockPch.cmake)
+include(cmake/SuperblockFastBuild.cmake)
 include(cmake/SuperblockInstall.cmake)
 
 add_subdirectory(core)

@@ -6,8 +6,14 @@ set(SUPERBLOCK_CORE_SOURCES "")
 foreach(stage IN LISTS SUPERBLOCK_CORE_STAGES)
   file(GLOB _stage_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${stage}/*.cpp")
   list(APPEND SUPERBLOCK_CORE_SOURCES ${_stage_sources})
+  # A stage compiles as one translation unit (unity build by group) when SUPERBLOCK_UNITY is on:
+  # its files share their templates' instantiations; the stages still build in parallel.
+  set_source_files_properties(${_stage_sources} PROPERTIES UNITY_GROUP ${stage})
 endforeach()
 add_library(superblock_core SHARED ${SUPERBLOCK_CORE_SOURCES})
+if(SUPERBLOCK_UNITY)
+  set_target_properties(superblock_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+endif()
 add_library(Superblock::core ALIAS superblock_core)
 set_target_properties(superblock_core PROPERTIES OUTPUT_NAME superblock EXPORT_NAME core
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})

@@ -13,12 +13,12 @@ namespace superblock {
 
 namespace {
 
-using Json = nlohmann::json;
+using SchemaJson = nlohmann::json;
 
 constexpr const char* kIdentifier = "^[A-Za-z_][A-Za-z0-9_]*$";
 constexpr const char* kBlockId = "^[A-Za-z_][A-Za-z0-9_-]*$";
 
-Json defRef(const std::string& def) { return {{"$ref", "#/$defs/" + def}}; }
+SchemaJson defRef(const std::string& def) { return {{"$ref", "#/$defs/" + def}}; }
 
 const char* kindDef(ParamKind kind) {
   switch (kind) {
@@ -37,11 +37,11 @@ const char* kindDef(ParamKind kind) {
 
 // From the table of simulation keys. A string key may also name a string variable; the rules that
 // involve other keys (multiples of step) are left to the loader.
-Json simulationSchema() {
-  Json props = Json::object();
+SchemaJson simulationSchema() {
+  SchemaJson props = SchemaJson::object();
   for (const auto& k : detail::simulationKeys()) {
-    Json s = {{"description", k.doc},
-              {"default", std::visit([](const auto& v) { return Json(v); }, k.default_value)}};
+    SchemaJson s = {{"description", k.doc},
+              {"default", std::visit([](const auto& v) { return SchemaJson(v); }, k.default_value)}};
     if (k.isNumber()) {
       s["$ref"] = "#/$defs/scalar";
       s[k.exclusive ? "exclusiveMinimum" : "minimum"] = k.minimum;
@@ -61,7 +61,7 @@ Json simulationSchema() {
 }
 
 // Values that need no registry.
-void coreDefs(Json& defs) {
+void coreDefs(SchemaJson& defs) {
   defs["scalar"] = {{"description", "a number or a muparser expression over the diagram's variables"},
                     {"anyOf", {{{"type", "number"}}, {{"type", "string"}, {"minLength", 1}}}}};
   defs["boolean"] = {{"description", "true/false, or a number or expression (0 is false)"},
@@ -102,14 +102,14 @@ void coreDefs(Json& defs) {
                        {"propertyNames", {{"pattern", kIdentifier}}},
                        {"additionalProperties", defRef("variable")}};
   defs["simulation"] = simulationSchema();
-  const Json endpoint = {{"type", "string"}, {"pattern", "^[^.]+\\.[^.]+$"},
+  const SchemaJson endpoint = {{"type", "string"}, {"pattern", "^[^.]+\\.[^.]+$"},
                          {"description", "\"block.port\""}};
   defs["connection"] = {{"description", "[\"from_block.output\", \"to_block.input\"]"},
                         {"type", "array"},
                         {"prefixItems", {endpoint, endpoint}},
                         {"minItems", 2},
                         {"maxItems", 2}};
-  const Json signal = {{"type", "string"}, {"pattern", "^[^.]+(\\.[^.]+)+$"},
+  const SchemaJson signal = {{"type", "string"}, {"pattern", "^[^.]+(\\.[^.]+)+$"},
                        {"description", "\"block.port\", or \"superblock.block.port\" inside"}};
   defs["log_entry"] = {{"anyOf", {signal,
                                   {{"type", "object"},
@@ -118,19 +118,19 @@ void coreDefs(Json& defs) {
                                                    {"group", {{"type", "string"}}}}},
                                    {"required", {"signal"}},
                                    {"additionalProperties", false}}}}};
-  const Json header = {{"$schema", {{"type", "string"}, {"description", "this schema (ignored by the loader)"}}},
+  const SchemaJson header = {{"$schema", {{"type", "string"}, {"description", "this schema (ignored by the loader)"}}},
                        {"format", {{"const", "superblock/1"}}},
                        {"name", {{"type", "string"}}},
                        {"description", {{"type", "string"}}},
                        {"variables", defRef("variables")},
                        {"simulation", defRef("simulation")}};
-  Json diagram = {{"type", "object"}, {"required", {"format", "blocks"}}, {"additionalProperties", false}};
+  SchemaJson diagram = {{"type", "object"}, {"required", {"format", "blocks"}}, {"additionalProperties", false}};
   diagram["properties"] = header;
   diagram["properties"]["blocks"] = {{"type", "array"}, {"minItems", 1}, {"items", defRef("block")}};
   diagram["properties"]["connections"] = {{"type", "array"}, {"items", defRef("connection")}};
   diagram["properties"]["log"] = {{"type", "array"}, {"items", defRef("log_entry")}};
   defs["diagram"] = std::move(diagram);
-  Json extending = {{"type", "object"},
+  SchemaJson extending = {{"type", "object"},
                     {"description", "the base diagram with some variables and simulation keys overridden"},
                     {"required", {"format", "extends"}},
                     {"additionalProperties", false}};
@@ -148,11 +148,11 @@ std::string paramDescription(const ParamSpec& p) {
 }
 
 // The params object of one block type.
-Json paramsSchema(const BlockTypeInfo& info) {
-  Json props = Json::object();
-  Json required = Json::array();
+SchemaJson paramsSchema(const BlockTypeInfo& info) {
+  SchemaJson props = SchemaJson::object();
+  SchemaJson required = SchemaJson::array();
   for (const auto& p : info.params) {
-    Json s = defRef(kindDef(p.kind));
+    SchemaJson s = defRef(kindDef(p.kind));
     s["description"] = paramDescription(p);
     if (!p.default_value.is_null()) s["default"] = p.default_value;
     // Limits constrain a number as written (an expression is checked when the block is made).
@@ -167,23 +167,23 @@ Json paramsSchema(const BlockTypeInfo& info) {
     props[p.name] = std::move(s);
   }
   props["sample_time"] = defRef("sample_time");
-  Json out = {{"type", "object"}, {"properties", std::move(props)}, {"additionalProperties", false}};
+  SchemaJson out = {{"type", "object"}, {"properties", std::move(props)}, {"additionalProperties", false}};
   if (!required.empty()) out["required"] = std::move(required);
   return out;
 }
 
 }  // namespace
 
-Json diagramSchema(const Registry& registry) {
-  Json defs = Json::object();
+SchemaJson diagramSchema(const Registry& registry) {
+  SchemaJson defs = SchemaJson::object();
   coreDefs(defs);
 
-  Json types = Json::array();
-  Json rules = Json::array();
+  SchemaJson types = SchemaJson::array();
+  SchemaJson rules = SchemaJson::array();
   for (const auto& type : registry.types()) {
     const BlockTypeInfo& info = *registry.find(type);
     types.push_back({{"const", type}, {"description", info.doc}});
-    Json then = Json::object();
+    SchemaJson then = SchemaJson::object();
     if (type == "SuperBlock") {
       // Its params set the sub-diagram's variables, which only the sub-diagram declares.
       then["required"] = {"diagram"};

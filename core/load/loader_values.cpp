@@ -9,12 +9,6 @@ namespace superblock::detail {
 
 namespace {
 
-Location at(const Location& where, const std::string& pointer) {
-  Location l = where;
-  l.pointer = pointer;
-  return l;
-}
-
 std::string trim(const std::string& s) {
   const auto b = s.find_first_not_of(" \t\r\n");
   if (b == std::string::npos) return {};

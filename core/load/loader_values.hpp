@@ -16,6 +16,13 @@
 
 namespace superblock::detail {
 
+// `where` with its JSON pointer replaced.
+inline Location at(const Location& where, const std::string& pointer) {
+  Location l = where;
+  l.pointer = pointer;
+  return l;
+}
+
 // The variables visible in one diagram.
 struct Env {
   Scope vars;

@@ -9,12 +9,6 @@ namespace superblock::detail {
 
 namespace {
 
-Location at(const Location& base, const std::string& pointer) {
-  Location l = base;
-  l.pointer = pointer;
-  return l;
-}
-
 void collectNames(const Json& value, std::set<std::string>& out) {
   if (value.is_string()) {
     for (auto& n : expressionNames(value.get<std::string>())) out.insert(n);

@@ -4,13 +4,12 @@
 #include <dlfcn.h>
 
 #include <algorithm>
-#include <atomic>
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <mutex>
-#include <random>
 #include <sstream>
 #include <stdexcept>
 
@@ -290,10 +289,11 @@ Error errorOf(const std::function<void()>& fn, std::optional<ErrorCode> code) {
 }
 
 TempDir::TempDir(const std::string& prefix) {
-  static std::atomic<unsigned> counter{0};
-  std::random_device random;
-  path_ = fs::temp_directory_path() / (prefix + "-" + std::to_string(random()) + "-" + std::to_string(counter++));
-  fs::create_directories(path_);
+  // mkdtemp: a new folder of mode 0700 that did not exist, so no one else's folder or link is used.
+  std::string pattern = (fs::temp_directory_path() / (prefix + "-XXXXXX")).string();
+  if (::mkdtemp(pattern.data()) == nullptr)
+    throw Error(ErrorCode::Io, {pattern}, std::string("cannot create a temporary folder: ") + std::strerror(errno));
+  path_ = pattern;
 }
 
 TempDir::~TempDir() {

@@ -2,6 +2,7 @@
 // plugins) and linearized, and the A/C airframe of the thesis at either flight condition.
 #pragma once
 
+#include <filesystem>
 #include <map>
 #include <string>
 
@@ -15,7 +16,7 @@ namespace sbt = superblock::testing;
 
 // A thesis diagram path: SUPERBLOCK_SOURCE_DIR/diagrams/thesis/<name>.
 inline std::string thesisFile(const std::string& name) {
-  return std::string(SUPERBLOCK_SOURCE_DIR) + "/diagrams/thesis/" + name;
+  return (std::filesystem::path(SUPERBLOCK_SOURCE_DIR) / "diagrams/thesis" / name).string();
 }
 
 inline superblock::analysis::LinearModel linearize(sbt::Diagram& d, const superblock::analysis::LinearizeOptions& o = {}) {

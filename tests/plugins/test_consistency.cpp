@@ -2,6 +2,7 @@
 // own types: documented, examples that build with the declared ports, metadata that lists exactly
 // what is registered. (The example plugin's own test runs it on the example: test_out_of_tree_plugin.)
 #include <algorithm>
+#include <filesystem>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -32,7 +33,7 @@ TEST(Consistency, EveryPluginOfTheBuildIsLoaded) {
 
 TEST(Consistency, EveryPluginAndTheCoreAreConsistent) {
   // The examples are taken to be written in diagrams/thesis/, where the data files they name are.
-  const auto examples = std::string(SUPERBLOCK_SOURCE_DIR) + "/diagrams/thesis/example.json";
+  const auto examples = std::filesystem::path(SUPERBLOCK_SOURCE_DIR) / "diagrams/thesis/example.json";
   std::vector<std::string> plugins = builtPlugins();
   plugins.push_back("builtin");
   for (const auto& plugin : plugins)

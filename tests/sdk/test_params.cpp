@@ -46,7 +46,7 @@ class Kinds final : public Block {
   long setup_saw_n = -1;
 };
 
-const Registry& registry() {
+const Registry& kindsRegistry() {
   static const Registry r = [] {
     Registry reg;
     reg.add<Kinds>();
@@ -57,7 +57,7 @@ const Registry& registry() {
 
 const Kinds& made(const nlohmann::json& params, const std::string& file = "dir/test.json") {
   static std::vector<std::unique_ptr<sbt::Bench>> kept;  // the instances outlive the call
-  kept.push_back(std::make_unique<sbt::Bench>("Kinds", params, sbt::Options{.registry = &registry(), .file = file}));
+  kept.push_back(std::make_unique<sbt::Bench>("Kinds", params, sbt::Options{.registry = &kindsRegistry(), .file = file}));
   return dynamic_cast<const Kinds&>(kept.back()->instance());
 }
 
@@ -141,8 +141,8 @@ TEST(Params, ObjectFieldsAreEvaluatedInWrittenOrder) {
   const sbt::TempDir dir;
   const auto file = dir.write("object.json", R"({"format": "superblock/1", "blocks": [{"id": "k", "type": "Kinds",
       "params": {"fields": {"gain": "2 * 3", "on": true, "A": [[1, 2], [3, 4]], "name": {"text": "pitch"}}}}]})");
-  const DiagramNode d = loadDiagram(file, registry());
-  const std::unique_ptr<Block> block = registry().find("Kinds")->create(d.blocks.at(0).params);
+  const DiagramNode d = loadDiagram(file, kindsRegistry());
+  const std::unique_ptr<Block> block = kindsRegistry().find("Kinds")->create(d.blocks.at(0).params);
   const ParamObject& f = dynamic_cast<const Kinds&>(*block).fields;
   ASSERT_EQ(f.size(), 4u);
   std::vector<std::string> keys;

@@ -1,5 +1,6 @@
 #include "sweep_helpers.hpp"
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -36,7 +37,7 @@ Table readTable(const std::filesystem::path& file) {
   return t;
 }
 
-std::string sweepData(const std::string& name) { return std::string(SWEEP_DATA) + "/" + name; }
+std::string sweepData(const std::string& name) { return (std::filesystem::path(SWEEP_DATA) / name).string(); }
 
 Outcome sweep(const std::string& file, const std::filesystem::path& out, const std::string& extra) {
   return superblock("sweep " + file + " --out " + out.string() + " --quiet " + extra);

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 
@@ -33,7 +34,7 @@ std::filesystem::path writeSweep(const std::string& name, const std::string& bod
   return file;
 }
 
-std::string diagram() { return std::string(SWEEP_DATA) + "/noisy_lag.json"; }
+std::string diagram() { return (std::filesystem::path(SWEEP_DATA) / "noisy_lag.json").string(); }
 
 }  // namespace
 
@@ -70,7 +71,7 @@ TEST(SweepCases, GridIsAnOdometerInWrittenOrderWithMonteCarloRunsFastest) {
 }
 
 TEST(SweepCases, WithoutMonteCarloEveryCaseKeepsTheDiagramSeed) {
-  const sw::SweepSpec spec = sw::loadSweep(std::string(SWEEP_DATA) + "/grid_only.json");
+  const sw::SweepSpec spec = sw::loadSweep(std::filesystem::path(SWEEP_DATA) / "grid_only.json");
   EXPECT_EQ(sw::caseCount(spec), 3u);
   EXPECT_FALSE(sw::caseAt(spec, 2).seed.has_value());
   EXPECT_EQ(sw::caseAt(spec, 2).variables.at(0).second.get<double>(), -3.0);

@@ -1,6 +1,7 @@
-// Linear time-invariant helpers shared by the aero and adaptive plugins: ZOH discretisation, the
-// step-response matrix H(T) of Porter's method (2-45), and the vector difference equation (3-9)
-// that the thesis (Appendix A, "DISCRETIZE" + "TFORM") derives from the discrete transfer matrix.
+// Linear time-invariant mathematics (library superblock_lti): zero-order-hold discretisation, the
+// one-period step-response matrix, and the vector difference equation of a discretised MIMO plant.
+// Used by `superblock analyze` and by plugins (aero, adaptive); where the thesis uses them is
+// documented in those plugins.
 #pragma once
 
 #include <Eigen/Dense>
@@ -17,11 +18,12 @@ struct Discrete {
 // Throws superblock::Error(ParamValue) on inconsistent shapes, non-finite entries or T <= 0.
 Discrete c2d(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, double T);
 
-// H(T) = C Psi = C (integral_0^T exp(A s) ds) B, eq (2-45); equals B_1 of (3-9) (Appendix B).
+// H(T) = C Psi = C (integral_0^T exp(A s) ds) B: the outputs one period after a unit step held on
+// each input; it equals B_1 of the difference equation below.
 Eigen::MatrixXd stepResponseMatrix(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
                                    const Eigen::MatrixXd& C, double T);
 
-// y(k) = sum_{i=1..N} B_i u(k-i) - A_i y(k-i), eq (3-9), with N = n (the state dimension).
+// y(k) = sum_{i=1..N} B_i u(k-i) - A_i y(k-i), with N = n (the state dimension).
 // A_i = a_i I (p x p), a_i the coefficients of det(zI - Phi) = z^n + a_1 z^{n-1} + ... + a_n;
 // B_i = C N_{i-1} Psi where adj(zI - Phi) = sum_k z^{n-1-k} N_k, N_k = sum_{j<=k} a_j Phi^{k-j}
 // (Faddeev-LeVerrier: N_0 = I, a_k = -tr(Phi N_{k-1}) / k, N_k = Phi N_{k-1} + a_k I).
@@ -36,7 +38,8 @@ DifferenceEquation differenceEquation(const Eigen::MatrixXd& A, const Eigen::Mat
 // Coefficients [1, a_1, ..., a_n] of det(zI - M) (Faddeev-LeVerrier).
 Eigen::VectorXd characteristicPolynomial(const Eigen::MatrixXd& M);
 
-// The same computation for use inside a step loop: all storage is inline (no heap allocation),
+// The same computation for use inside a step loop (an identifier that follows a changing plant):
+// all storage is inline (no heap allocation),
 // so it is limited to n + inputs <= kMaxDim and outputs <= kMaxDim. Shapes are fixed by the
 // constructor (which throws Error(ParamValue) if they are too large); compute() does not check.
 class DifferenceEquationWorkspace {

@@ -1,6 +1,6 @@
-# Precompiled headers for the Superblock build (not installed): Eigen, nlohmann-json, Qt's core
-# string types, GoogleTest and the standard headers are parsed once per target instead of once per
-# translation unit, since nearly every source reaches them through the SDK headers.
+# Build speed for the Superblock build (not installed). Precompiled headers: Eigen, nlohmann-json,
+# Qt's core string types, GoogleTest and the standard headers are parsed once per target instead of
+# once per translation unit, since nearly every source reaches them through the SDK headers.
 # docs/performance.md has the measured effect. -DSUPERBLOCK_PCH=OFF builds without them (to check
 # that every file includes what it uses).
 option(SUPERBLOCK_PCH "Precompile the third-party and standard headers" ON)
@@ -24,3 +24,8 @@ function(superblock_pch_reuse target from)
     target_precompile_headers(${target} REUSE_FROM ${from})
   endif()
 endfunction()
+
+# Unity builds: the core's stages each compile as one translation unit, test executables in batches
+# (tests/CMakeLists.txt). -DSUPERBLOCK_UNITY=OFF compiles every file alone (to check that each
+# includes what it uses and that no two files of a stage define the same internal name).
+option(SUPERBLOCK_UNITY "Unity builds of the core's stages and of the tests" ON)
