@@ -25,7 +25,19 @@ function(superblock_pch_reuse target from)
   endif()
 endfunction()
 
-# Unity builds: the core's stages each compile as one translation unit, test executables in batches
-# (tests/CMakeLists.txt). -DSUPERBLOCK_UNITY=OFF compiles every file alone (to check that each
-# includes what it uses and that no two files of a stage define the same internal name).
-option(SUPERBLOCK_UNITY "Unity builds of the core's stages and of the tests" ON)
+# Unity builds: the core's stages each compile as one translation unit; the plugins, the CLI and the
+# test executables in batches (superblock_unity, tests/CMakeLists.txt). -DSUPERBLOCK_UNITY=OFF
+# compiles every file alone (to check that each includes what it uses and that no two files of a
+# target define the same internal name).
+option(SUPERBLOCK_UNITY "Unity builds of the core's stages, the plugins, the CLI and the tests" ON)
+
+# superblock_unity(<target> [<batch size>]): the target's sources compile in unity batches (default 8).
+function(superblock_unity target)
+  set(batch 8)
+  if(ARGC GREATER 1)
+    set(batch ${ARGV1})
+  endif()
+  if(SUPERBLOCK_UNITY)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${batch})
+  endif()
+endfunction()

@@ -97,8 +97,9 @@ class SuperblockPlugin_@target@ final : public QObject, public superblock::Block
   target_link_libraries(${target} PRIVATE Qt6::Core)
   target_compile_options(${target} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)
   set_property(GLOBAL APPEND PROPERTY SUPERBLOCK_PLUGIN_TARGETS ${target})
-  if(COMMAND superblock_pch)  # the Superblock build's precompiled headers; not out of tree
+  if(COMMAND superblock_pch)  # the Superblock build's precompiled headers and unity batches; not out of tree
     superblock_pch(${target})
+    superblock_unity(${target})
   endif()
   if(SUPERBLOCK_PLUGIN_OUTPUT_DIR)
     set_target_properties(${target} PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${SUPERBLOCK_PLUGIN_OUTPUT_DIR}")

@@ -3,6 +3,7 @@ add_executable(superblock main.cpp cli_common.cpp cmd_run.cpp cmd_check.cpp cmd_
   cli_output.cpp cmd_schema.cpp cmd_draw.cpp cmd_fmt.cpp)
 target_link_libraries(superblock PRIVATE superblock_core superblock_analysis Qt6::Core)
 superblock_pch(superblock)
+superblock_unity(superblock)
 add_dependencies(superblock superblock_mat)  # --format mat loads it at run time
 superblock_install(superblock DESTINATION ${CMAKE_INSTALL_BINDIR})
 
