@@ -18,7 +18,9 @@ TEST(OutOfTreePlugin, BuildsAgainstTheInstallTreeAndRuns) {
 
   auto configure = sbtest::shell(cmake + " -S " + SUPERBLOCK_SOURCE_DIR + "/plugins/example -B " + build.string() +
                                  " -DCMAKE_PREFIX_PATH=" + prefix.string() + " -DCMAKE_BUILD_TYPE=Release" +
-                                 " -DSUPERBLOCK_EXAMPLE_TESTS=ON");
+                                 " -DSUPERBLOCK_EXAMPLE_TESTS=ON" + " '-DCMAKE_CXX_FLAGS=" + OUT_OF_TREE_CXX_FLAGS +
+                                 "' '-DCMAKE_EXE_LINKER_FLAGS=" + OUT_OF_TREE_EXE_LINKER_FLAGS +
+                                 "' '-DCMAKE_MODULE_LINKER_FLAGS=" + OUT_OF_TREE_MODULE_LINKER_FLAGS + "'");
   ASSERT_EQ(configure.exit_code, 0) << configure.output;
   auto compile = sbtest::shell(cmake + " --build " + build.string() + " -j 2");
   ASSERT_EQ(compile.exit_code, 0) << compile.output;
