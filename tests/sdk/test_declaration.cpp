@@ -243,6 +243,14 @@ TEST(DeclarationMisuse, NamesThatNoPortHas) {
             type + "sameWidthAs names 'v', which is not a declared port");
   EXPECT_EQ(add(Declaration<Plain>("Bad", "test", "").output("y", "out").example("[1]")),
             type + "its example is not a JSON object: [1]");
+  // A declared unit must parse: refused when the type is registered, not when a diagram uses it.
+  const std::string unit = sbt::errorOf([&] {
+    Declaration<Kinded> d("Bad", "test", "");
+    d.param("k", &Kinded::k_, 1.0, "k").unit("furlongs");
+    r.add(std::move(d).done());
+  }, ErrorCode::Plugin).message();
+  EXPECT_NE(unit.find("unit \"furlongs\" of 'k' of Bad"), std::string::npos) << unit;
+  EXPECT_EQ(r.find("Bad"), nullptr);
   // A variadic list is named by its ports: u1, u2, ...
   Declaration<Plain> good("Good", "test", "");
   good.inputs("u", "in", [](const Plain&) { return 2; }).output("y", "out").sameWidthAs("u2");
