@@ -30,16 +30,12 @@ if [ "$mode" = run ]; then
   # Only what running a diagram needs: the CLI and the plugins (target superblock_runtime).
   echo "==> building the CLI and the plugins (build/, $jobs jobs)"
   cmake --build --preset default -j "$jobs" --target superblock_runtime
-else
-  echo "==> building everything (build/, $jobs jobs)"
-  cmake --build --preset default -j "$jobs"
-fi
-
-if [ "$mode" = run ]; then
   flagship=diagrams/thesis/scenarios/adaptive_parameter_change.json
   echo "==> running the flagship scenario $flagship"
   build/bin/superblock run "$flagship" --out out/adaptive_parameter_change
 else
+  echo "==> building everything (build/, $jobs jobs)"
+  cmake --build --preset default -j "$jobs"
   echo "==> running the test suite"
   ctest --preset default -j "$jobs"
 fi

@@ -9,23 +9,7 @@ namespace superblock {
 
 void Compiler::createBlock(Node& n) {
   const BlockNode& b = *n.src;
-  std::unique_ptr<Block> block;
-  try {
-    block = n.info->create(b.params);
-  } catch (const Error& e) {
-    const Location& l = e.where();
-    if (l.file.empty() && l.pointer.empty() && l.block_path.empty())
-      throw Error(e.code(), n.where, e.message());
-    throw;
-  } catch (const std::exception& e) {
-    throw Error(ErrorCode::Plugin, n.where,
-                "block type '" + b.type + "' (plugin '" + registry_.pluginOf(b.type) +
-                    "') failed to create: " + e.what());
-  }
-  if (!block)
-    throw Error(ErrorCode::Plugin, n.where,
-                "block type '" + b.type + "' (plugin '" + registry_.pluginOf(b.type) +
-                    "') returned no block");
+  std::unique_ptr<Block> block = registry_.instantiate(*n.info, b.params, n.where);
   auto names = [&](const std::vector<PortSpec>& ports, const char* what) {
     std::vector<std::string> out;
     std::set<std::string> seen;

@@ -4,6 +4,23 @@
 
 namespace superblock {
 
+std::unique_ptr<Block> Registry::instantiate(const BlockTypeInfo& info, const Params& params,
+                                             const Location& where) const {
+  const std::string who = "block type '" + info.type + "' (plugin '" + pluginOf(info.type) + "')";
+  std::unique_ptr<Block> block;
+  try {
+    block = info.create(params);
+  } catch (const Error& e) {
+    const Location& l = e.where();
+    if (l.file.empty() && l.pointer.empty() && l.block_path.empty()) throw Error(e.code(), where, e.message());
+    throw;
+  } catch (const std::exception& e) {
+    throw Error(ErrorCode::Plugin, where, who + " failed to create: " + e.what());
+  }
+  if (!block) throw Error(ErrorCode::Plugin, where, who + " returned no block");
+  return block;
+}
+
 Registry::Registry() { registerBuiltinBlocks(*this); }
 
 void Registry::beginPlugin(PluginInfo info) {

@@ -62,17 +62,7 @@ Bench::Bench(std::string type, nlohmann::json params, Options options)
   const DiagramNode d = loadDiagram(nlohmann::json{{"format", "superblock/1"}, {"blocks", {block}}}, s_->options.file, s_->registry);
   const BlockNode& node = d.blocks.at(0);
   s_->info = &s_->registry.get(s_->type, node.where);
-  // As compile() makes it: an error without a location is located at the block.
-  try {
-    s_->instance = s_->info->create(node.params);
-  } catch (const Error& e) {
-    const Location& l = e.where();
-    if (!l.file.empty() || !l.pointer.empty() || !l.block_path.empty()) throw;
-    throw Error(e.code(), node.where, e.message());
-  } catch (const std::exception& e) {
-    throw Error(ErrorCode::Plugin, node.where,
-                "block type '" + s_->type + "' (plugin '" + s_->registry.pluginOf(s_->type) + "') failed to create: " + e.what());
-  }
+  s_->instance = s_->registry.instantiate(*s_->info, node.params, node.where);
 }
 
 Bench::~Bench() = default;

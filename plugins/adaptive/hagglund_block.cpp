@@ -217,11 +217,11 @@ class HagglundBlock final : public Block, public InternalState {
             {"filter_holds", id_->filterHolds()}};
   }
 
-  // Parameters, as given; setup() makes cfg_ of them.
+  // Parameters, as given (their defaults are the declaration's); setup() makes cfg_ of them.
   std::string mode_, fixed_part_;
-  int order_ = 4, tau_ = 20;
-  double scale_factor_ = 1.0, switch_on_ = 2.0, a_ = 5e-5, gamma1_ = 0.85, gamma2_ = 0.95, r0_ = 0.5, gamma3_ = 0.95,
-         r1_ = 0.2, v0_ = 1e-10, epsilon_ = 0.2, omega_ = 2.25, xi_ = 25.0, lambda_ = 1e-6;
+  int order_ = 0, tau_ = 0;
+  double scale_factor_ = 0, switch_on_ = 0, a_ = 0, gamma1_ = 0, gamma2_ = 0, r0_ = 0, gamma3_ = 0, r1_ = 0, v0_ = 0,
+         epsilon_ = 0, omega_ = 0, xi_ = 0, lambda_ = 0;
   Eigen::VectorXd h0_;
   Eigen::MatrixXd C_;
 

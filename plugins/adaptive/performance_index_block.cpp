@@ -78,7 +78,7 @@ class PerformanceIndexBlock final : public Block, public InternalState {
   }
 
  private:
-  double start_ = 0.01, fraction_ = 0.1;
+  double start_ = 0, fraction_ = 0;  // parameters: their defaults are the declaration's
   Params params_;
   std::optional<adaptive::PerformanceIndex> pindx_;
   std::int64_t last_tick_ = -1;

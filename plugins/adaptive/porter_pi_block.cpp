@@ -98,8 +98,8 @@ class PorterPIBlock final : public Block {
 
  private:
   Eigen::VectorXd sigma_, h0_;
-  double rho_ = 0.8, min_rcond_ = 1e-8;
-  bool intlim_ = true;
+  double rho_ = 0, min_rcond_ = 0;  // parameters: their defaults are the declaration's
+  bool intlim_ = false;
   Params params_;
   adaptive::PorterPIConfig cfg_;
   int m_ = 0;

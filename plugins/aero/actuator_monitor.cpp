@@ -110,7 +110,7 @@ class ActuatorMonitor final : public Block, public GeneratesCode {
 
  private:
   Eigen::VectorXd rate_limit_in_, rate_limit_;
-  double pos_tol_ = 1e-6, rate_tol_ = 1e-9;
+  double pos_tol_ = 0, rate_tol_ = 0;  // parameters: their defaults are the declaration's
   int fixed_ = -1, n_ = 0;
   Eigen::VectorXd max_abs_pos_, max_abs_rate_, max_pos_, min_pos_, time_pos_, time_rate_;
   Eigen::VectorXi at_pos_, at_rate_;

@@ -193,7 +193,7 @@ class GainScheduler final : public Block, public StepHints, public GeneratesCode
   }
 
   std::string file_, quantity_;
-  double T_ = 0.01;
+  double T_ = 0;  // a parameter: its default is the declaration's
   Eigen::MatrixXd values_;  // one row per condition (from the file's quantity when file is given)
   Eigen::MatrixXd schedule_;
   long initial_ = 0;

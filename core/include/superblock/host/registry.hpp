@@ -45,6 +45,10 @@ class Registry {
   const BlockTypeInfo& get(const std::string& type, const Location& where) const;
   std::vector<std::string> types() const;  // sorted
   const std::string& pluginOf(const std::string& type) const;
+  // An instance of `info` made from `params`, as compile() makes one: an Error without a location
+  // is located at `where`; any other exception, or no block, is Error(Plugin) naming the type and
+  // its plugin.
+  std::unique_ptr<Block> instantiate(const BlockTypeInfo& info, const Params& params, const Location& where) const;
 
   const std::vector<PluginInfo>& plugins() const { return plugins_; }
   // Used by the plugin loader around a plugin's registerBlocks().
