@@ -60,3 +60,6 @@ add_subdirectory(testing)
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/analysis/CMakeLists.txt")
   add_subdirectory(analysis)
 endif()
+
+# FMI: the model description reader and the FMU archive (libzip), a library of its own.
+add_subdirectory(fmi)

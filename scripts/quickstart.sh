@@ -11,7 +11,7 @@ case "$mode" in run|test) ;; *) echo "usage: $0 run|test" >&2; exit 2 ;; esac
 packages=(cmake ninja-build g++ pkg-config libeigen3-dev qt6-base-dev nlohmann-json3-dev
           libboost-dev libboost-graph-dev libmuparser-dev googletest libgtest-dev
           libbenchmark-dev python3 python3-matplotlib python3-jsonschema graphviz libmatio-dev
-          libopenmpi-dev openmpi-bin libsundials-dev)
+          libopenmpi-dev openmpi-bin libsundials-dev libzip-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -28,6 +28,7 @@ const char* toString(ErrorCode code) {
     case ErrorCode::Numerical: return "numerical";
     case ErrorCode::BlockFailure: return "block-failure";
     case ErrorCode::Accelerator: return "accelerator";
+    case ErrorCode::Fmu: return "fmu";
     case ErrorCode::Internal: return "internal";
   }
   return "unknown";

@@ -29,6 +29,7 @@ enum class ErrorCode {
   Numerical,         // NaN or Inf in a signal during the run
   BlockFailure,      // a block threw during the run
   Accelerator,       // the accelerated plan could not be generated, compiled or loaded
+  Fmu,               // an FMU that cannot be used: its archive, model description or binary
   Internal,          // a bug in Superblock
 };
 
