@@ -23,6 +23,7 @@ struct UnpackedFmu {
   std::filesystem::path dir;           // the unpacked folder (private, in the cache)
   std::string sha256;                  // of the .fmu's bytes: the cache key
   ModelDescription description;
+  std::string cache_warning;           // why the user's cache was not used, or "" (say it on stderr)
   // binaries/<platform>/<model_identifier>.so for this platform (FMI 2: linux64, FMI 3:
   // x86_64-linux); Error(Fmu) naming the file and the folder looked in when absent.
   std::filesystem::path binary(const Interface& which) const;

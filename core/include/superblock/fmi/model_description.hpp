@@ -51,6 +51,7 @@ struct ModelDescription {
   Version version = Version::Fmi2;
   std::string fmi_version, model_name, instantiation_token /* FMI 2 guid */, description, generation_tool;
   Interface model_exchange, co_simulation;
+  Interface scheduled_execution;               // FMI 3; read, not supported by the FMU block
   DefaultExperiment default_experiment;
   std::size_t number_of_event_indicators = 0;  // FMI 2 attribute, FMI 3: count of <EventIndicator> elements' sizes
   std::vector<Variable> variables;
