@@ -322,7 +322,7 @@ UnpackedFmu openFmu(const fs::path& fmu, const ArchiveLimits& limits) {
   const int zip_fd = ::dup(in.fd);
   if (zip_fd < 0) fail(fmu, std::string("cannot read the FMU: ") + std::strerror(errno));
   int code = 0;
-  Archive archive{zip_fdopen(zip_fd, ZIP_CHECKCONS, &code)};
+  Archive archive{zip_fdopen(zip_fd, ZIP_RDONLY, &code)};
   if (!archive.za) {
     ::close(zip_fd);
     zip_error_t error;
