@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
+#include <map>
 #include <mutex>
 
 #include <fcntl.h>
@@ -100,8 +101,10 @@ std::string badName(const std::string& name) {
 struct Entry {
   std::string name;
   std::uint64_t size = 0;
+  std::uint32_t crc = 0;
   bool dir = false;
   bool executable = false;
+  bool repeated = false;  // the same name, size and CRC as an earlier entry: not unpacked again
 };
 
 // The entries of an open archive, every one checked; nothing is written yet.
@@ -112,6 +115,7 @@ std::vector<Entry> checkedEntries(zip_t* za, const fs::path& fmu, const ArchiveL
     fail(fmu, "the archive has " + std::to_string(n) + " entries, more than the limit " + std::to_string(limits.max_entries));
   std::vector<Entry> entries;
   entries.reserve(static_cast<std::size_t>(n));
+  std::map<std::string, std::size_t> seen;
   std::uint64_t total = 0;
   for (zip_int64_t i = 0; i < n; ++i) {
     zip_stat_t st;
@@ -133,6 +137,17 @@ std::vector<Entry> checkedEntries(zip_t* za, const fs::path& fmu, const ArchiveL
     e.dir = e.name.back() == '/';
     if (!(st.valid & ZIP_STAT_SIZE)) fail(fmu, "archive entry '" + e.name + "' has no size");
     e.size = st.size;
+    e.crc = (st.valid & ZIP_STAT_CRC) ? st.crc : 0;
+    // Some packers (the Reference FMUs' among them) write an entry twice; the same bytes twice are
+    // one file, different ones are refused rather than one chosen.
+    if (const auto [it, fresh] = seen.emplace(e.name, entries.size()); !fresh) {
+      const Entry& first = entries[it->second];
+      if (first.dir != e.dir || first.size != e.size || first.crc != e.crc)
+        fail(fmu, "the archive has two different entries named '" + e.name + "'");
+      e.repeated = true;
+      entries.push_back(std::move(e));
+      continue;
+    }
     if (e.size > limits.max_total_bytes || total + e.size > limits.max_total_bytes)
       fail(fmu, "the archive's entries hold more than " + std::to_string(limits.max_total_bytes) +
                     " bytes uncompressed (the limit) at entry '" + e.name + "'");
@@ -186,6 +201,7 @@ void unpack(zip_t* za, const std::vector<Entry>& entries, const fs::path& root, 
   std::vector<char> buffer(1 << 16);
   for (std::size_t i = 0; i < entries.size(); ++i) {
     const Entry& e = entries[i];
+    if (e.repeated) continue;
     makeParents(root, e.name, fmu);
     if (e.dir) continue;
     const fs::path target = root / e.name;

@@ -14,6 +14,8 @@ superblock_use_test_fmus(test_testfmu)
 superblock_add_test(test_fmi_core
   SOURCES test_model_description.cpp test_archive.cpp
   LIBS superblock_fmi PkgConfig::SB_TEST_LIBZIP)
+superblock_use_test_fmus(test_fmi_core)
+superblock_use_reference_fmus(test_fmi_core)
 
 # superblock fmu info on the test FMU and (when present) a Reference FMU.
 superblock_add_test(test_fmu_info SOURCES test_fmu_info.cpp PLUGINS superblock)

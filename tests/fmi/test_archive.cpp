@@ -5,6 +5,7 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include <sys/stat.h>
@@ -16,6 +17,7 @@
 
 #include "superblock/fmi/archive.hpp"
 #include "superblock/sdk/error.hpp"
+#include "test_fmus.hpp"
 
 namespace {
 
@@ -32,6 +34,13 @@ const char* kDescription = R"(<?xml version="1.0" encoding="UTF-8"?>
   <ModelStructure><Output valueReference="1"/></ModelStructure>
 </fmiModelDescription>
 )";
+
+std::string readFile(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
 
 // A fresh private folder per test, with the cache inside it (SUPERBLOCK_CACHE_DIR).
 class Archive : public ::testing::Test {
@@ -65,13 +74,24 @@ class Archive : public ::testing::Test {
     return out;
   }
   // A zip made with libzip directly: entries (name, content), the last one optionally a symlink.
-  fs::path rawZip(const std::string& name, const std::vector<std::pair<std::string, std::string>>& entries, bool last_is_link = false) {
+  // With `duplicates`, an entry may repeat an earlier name (libzip refuses that in one archive:
+  // the repeated entry is added under a placeholder name of the same length and renamed in the bytes).
+  fs::path rawZip(const std::string& name, const std::vector<std::pair<std::string, std::string>>& entries, bool last_is_link = false,
+                  bool duplicates = false) {
     const fs::path out = dir_ / name;
     int error = 0;
     zip_t* za = zip_open(out.c_str(), ZIP_CREATE | ZIP_TRUNCATE, &error);
     EXPECT_NE(za, nullptr);
+    std::set<std::string> names;
+    std::vector<std::pair<std::string, std::string>> renames;
     for (std::size_t i = 0; i < entries.size(); ++i) {
-      const auto& [entry, text] = entries[i];
+      std::string entry = entries[i].first;
+      const std::string& text = entries[i].second;  // read by zip_close
+      if (duplicates && !names.insert(entry).second) {
+        const std::string placeholder(entry.size(), 'Q');
+        renames.emplace_back(placeholder, entry);
+        entry = placeholder;
+      }
       zip_source_t* s = zip_source_buffer(za, text.data(), text.size(), 0);
       const zip_int64_t index = zip_file_add(za, entry.c_str(), s, ZIP_FL_ENC_RAW);
       EXPECT_GE(index, 0) << entry;
@@ -79,6 +99,12 @@ class Archive : public ::testing::Test {
         zip_file_set_external_attributes(za, static_cast<zip_uint64_t>(index), 0, ZIP_OPSYS_UNIX, (S_IFLNK | 0777u) << 16);
     }
     EXPECT_EQ(zip_close(za), 0);
+    if (!renames.empty()) {
+      std::string bytes = readFile(out);
+      for (const auto& [from, to] : renames)
+        for (std::size_t at = bytes.find(from); at != std::string::npos; at = bytes.find(from, at + 1)) bytes.replace(at, from.size(), to);
+      std::ofstream(out, std::ios::binary | std::ios::trunc) << bytes;
+    }
     return out;
   }
   std::string openError(const fs::path& fmu, const ArchiveLimits& limits = {}) {
@@ -100,13 +126,6 @@ class Archive : public ::testing::Test {
   }
   fs::path dir_, cache_;
 };
-
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::string sha256(const fs::path& p) {
   QFile f(QString::fromStdString(p.string()));
@@ -212,6 +231,13 @@ TEST_F(Archive, BadArchivesAreLocatedErrors) {
   EXPECT_NE(openError(dir_ / "absent.fmu").find("cannot open the FMU"), std::string::npos);
   EXPECT_NE(openError(dir_).find("not a regular file"), std::string::npos);
   EXPECT_NE(openError(rawZip("nomd.fmu", {{"binaries/x86_64-linux/tiny.so", "x"}})).find("no modelDescription.xml"), std::string::npos);
+  // The same name twice: the same bytes are one file (the Reference FMUs' packer writes some
+  // entries twice), different bytes are refused.
+  EXPECT_NE(openError(rawZip("dup.fmu", {{"modelDescription.xml", kDescription}, {"resources/dup.txt", "1"}, {"resources/dup.txt", "2"}}, false, true))
+                .find("two different entries named 'resources/dup.txt'"), std::string::npos);
+  const UnpackedFmu twice = openFmu(rawZip("twice.fmu", {{"modelDescription.xml", kDescription}, {"resources/dup.txt", "1"}, {"resources/dup.txt", "1"}}, false, true));
+  EXPECT_EQ(readFile(twice.dir / "resources" / "dup.txt"), "1");
+  fs::remove_all(twice.dir);
   // A file where a later entry needs a folder: found while unpacking, the partial folder removed.
   EXPECT_NE(openError(rawZip("clash.fmu", {{"modelDescription.xml", kDescription}, {"a", "1"}, {"a/b", "2"}}))
                 .find("'a/b' needs a folder where the archive has a file"), std::string::npos);
@@ -297,6 +323,41 @@ TEST_F(Archive, WriteZipErrorsNameTheOutput) {
   EXPECT_NE(error({{"../a", dir_ / "data.txt"}}, out).find("'..' component"), std::string::npos);
   EXPECT_NE(error({{"a", dir_ / "data.txt"}}, dir_ / "no" / "such" / "x.fmu").find("cannot create a temporary file"), std::string::npos);
   EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace
+
+namespace {
+
+// Every built Reference FMU (when ../shared/reference-fmus is present) and the project's test
+// FMUs open, and each interface they declare has its binary for this platform.
+TEST(ArchiveFmus, ReferenceAndTestFmusOpen) {
+  std::vector<fs::path> fmus;
+  for (int fmi : {2, 3})
+    for (const char* name : {"Lag", "LagCrash", "LagHang", "LagOnce"}) fmus.push_back(sbtest::fmus::testFmu(fmi, name));
+  if (sbtest::fmus::referenceFmusPresent()) {
+    for (int fmi : {2, 3})
+      for (const char* model : {"BouncingBall", "Dahlquist", "Feedthrough", "Stair", "VanDerPol"})
+        fmus.push_back(sbtest::fmus::referenceFmu(fmi, model));
+    fmus.push_back(sbtest::fmus::referenceFmu(3, "Clocks"));
+    fmus.push_back(sbtest::fmus::referenceFmu(3, "Roberts"));  // its packer writes some entries twice
+  }
+  const std::string cache = std::string(SUPERBLOCK_BINARY_DIR) + "/test-scratch/archive_fmus_cache";
+  ::setenv("SUPERBLOCK_CACHE_DIR", cache.c_str(), 1);
+  for (const fs::path& fmu : fmus) {
+    SCOPED_TRACE(fmu.string());
+    const UnpackedFmu u = openFmu(fmu);
+    int interfaces = 0;
+    for (const Interface* i : {&u.description.model_exchange, &u.description.co_simulation, &u.description.scheduled_execution}) {
+      if (!i->present) continue;
+      ++interfaces;
+      EXPECT_TRUE(fs::is_regular_file(u.binary(*i)));
+      EXPECT_EQ(u.binary(*i).filename(), fmu.stem().string() + ".so");
+    }
+    EXPECT_GE(interfaces, 1);
+  }
+  ::unsetenv("SUPERBLOCK_CACHE_DIR");
+  if (!sbtest::fmus::referenceFmusPresent()) GTEST_SKIP() << sbtest::fmus::referenceFmusMissing() << " (the test FMUs were opened)";
 }
 
 }  // namespace
