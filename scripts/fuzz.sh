@@ -31,6 +31,7 @@ seed() {  # seed files of a target, one per line
   case "$1" in
     fuzz_diagram) find diagrams tests/data tests/loader/data -name '*.json' -not -name superblock.schema.json ;;
     fuzz_table) find diagrams tests/data -name '*.csv' ;;
+    fuzz_model_description) find tests/fmi ../shared/reference-fmus -name '*.xml' -o -name '*.xml.in' 2>/dev/null || true ;;
   esac
 }
 
@@ -41,6 +42,8 @@ options() {  # libFuzzer options of a target
     fuzz_diagram) echo -max_len=16384 -entropic_scale_per_exec_time=1 ;;
     # Tables: a few hundred rows; the reader is line by line.
     fuzz_table) echo -max_len=8192 ;;
+    # Model descriptions: the Reference FMUs' are up to 8 kB.
+    fuzz_model_description) echo -max_len=32768 -rss_limit_mb=2048 ;;
   esac
 }
 

@@ -18,3 +18,9 @@ foreach(target fuzz_diagram fuzz_table)
     SUPERBLOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(${target} superblock_std superblock_aero superblock_adaptive)
 endforeach()
+
+# The FMU model description reader (core/fmi).
+add_executable(fuzz_model_description fuzz_model_description.cpp)
+target_link_libraries(fuzz_model_description PRIVATE superblock_fmi)
+target_compile_options(fuzz_model_description PRIVATE -fsanitize=fuzzer)
+target_link_options(fuzz_model_description PRIVATE -fsanitize=fuzzer)
