@@ -4,6 +4,7 @@
 #include "superblock/fmi/archive.hpp"
 
 #include <cerrno>
+#include <chrono>
 #include <cstdlib>
 #include <cstring>
 #include <map>
@@ -260,6 +261,37 @@ std::string readCachedDescription(const fs::path& dir, const fs::path& fmu, cons
   return data;
 }
 
+// Unpacked FMUs not opened for this long are deleted when another one is unpacked; opening one
+// renews its time. Temporary folders of unpackings that died are deleted after a day.
+constexpr std::chrono::hours kUnusedFor{24 * 30};
+constexpr std::chrono::hours kAbandonedAfter{24};
+
+bool isKey(const std::string& name) {
+  if (name.size() != 64) return false;
+  for (char c : name)
+    if (!((c >= '0' && c <= '9') || (c >= 'a' && c <= 'f'))) return false;
+  return true;
+}
+
+// Best effort: another process may delete the same folders, and what cannot be deleted is left.
+void forgetUnused(const fs::path& root) {
+  const auto now = fs::file_time_type::clock::now();
+  std::error_code ec;
+  for (fs::directory_iterator it(root, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    const bool key = isKey(name), temporary = name.rfind(".unpack-", 0) == 0;
+    if (!key && !temporary) continue;
+    std::error_code age_ec;
+    const auto used = fs::last_write_time(it->path(), age_ec);
+    if (age_ec || now - used <= (key ? kUnusedFor : kAbandonedAfter)) continue;
+    if (!it->is_directory(age_ec) || it->is_symlink(age_ec)) continue;
+    fs::remove_all(it->path(), age_ec);
+  }
+}
+
+// Renews the time of an unpacked folder that is opened again (forgetUnused keeps it).
+void touch(const fs::path& dir) { ::utimensat(AT_FDCWD, dir.c_str(), nullptr, AT_SYMLINK_NOFOLLOW); }
+
 }  // namespace
 
 fs::path UnpackedFmu::binary(const Interface& which) const {
@@ -317,6 +349,7 @@ UnpackedFmu openFmu(const fs::path& fmu, const ArchiveLimits& limits) {
   struct stat cached;
   if (::lstat(final_dir.c_str(), &cached) == 0) {
     if (const std::string why = cache::whyNotPrivateDir(final_dir); why.empty()) {
+      touch(final_dir);
       result.dir = final_dir;
       result.description = parseModelDescription(readCachedDescription(final_dir, fmu, limits), origin);
       return result;
@@ -356,6 +389,7 @@ UnpackedFmu openFmu(const fs::path& fmu, const ArchiveLimits& limits) {
     fail(fmu, "modelDescription.xml is larger than the limit of " + std::to_string(limits.max_model_description_bytes) + " bytes");
   result.description = parseModelDescription(readEntry(archive.za, md_index, entries[md_index], fmu), origin);
 
+  forgetUnused(root);
   std::string tmp = (root / (".unpack-" + result.sha256.substr(0, 16) + "-XXXXXX")).string();
   if (!::mkdtemp(tmp.data()))
     fail(fmu, "cannot create a folder in the FMU cache " + root.string() + ": " + std::strerror(errno));

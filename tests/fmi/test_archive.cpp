@@ -3,6 +3,7 @@
 // and its private-folder rule.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <fstream>
 #include <set>
@@ -174,6 +175,29 @@ TEST_F(Archive, SecondOpenReusesTheUnpackedFolder) {
   const UnpackedFmu other = openFmu(goodFmu("other.fmu"));
   EXPECT_NE(other.dir, first.dir);
   EXPECT_EQ(readFile(other.resources() / "data.txt"), "other bytes");
+}
+
+TEST_F(Archive, UnusedUnpackedFolderIsForgotten) {
+  const fs::path root = cache_ / "fmu";
+  const UnpackedFmu kept = openFmu(goodFmu());
+  const fs::path old = root / std::string(64, 'a'), recent = root / std::string(64, 'b');
+  const fs::path dead = root / ".unpack-0123456789abcdef-XXXXXX", other = root / "not-ours";
+  for (const fs::path& d : {old, recent, dead, other}) fs::create_directories(d / "binaries");
+  const auto now = fs::file_time_type::clock::now();
+  fs::last_write_time(old, now - std::chrono::hours(24 * 31));
+  fs::last_write_time(recent, now - std::chrono::hours(24 * 29));
+  fs::last_write_time(dead, now - std::chrono::hours(25));
+  fs::last_write_time(other, now - std::chrono::hours(24 * 365));
+  fs::last_write_time(kept.dir, now - std::chrono::hours(24 * 31));
+  EXPECT_EQ(openFmu(goodFmu()).dir, kept.dir);  // reopening renews its time
+  EXPECT_GT(fs::last_write_time(kept.dir), now - std::chrono::hours(1));
+  write("data.txt", "new bytes");
+  openFmu(goodFmu("new.fmu"));  // unpacking another one forgets what was not used for 30 days
+  EXPECT_FALSE(fs::exists(old));
+  EXPECT_FALSE(fs::exists(dead));
+  EXPECT_TRUE(fs::exists(recent));
+  EXPECT_TRUE(fs::exists(other));  // not a name of ours
+  EXPECT_TRUE(fs::exists(kept.dir));
 }
 
 TEST_F(Archive, MissingBinaryNamesTheFolder) {

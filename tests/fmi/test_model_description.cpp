@@ -394,6 +394,28 @@ TEST(ModelDescription, Limits) {
                 .find("more than 3 dependencies"), std::string::npos);
 }
 
+// Entities that expand to more and more (the "billion laughs"): the reader's expansion limit ends
+// them with an error instead of gigabytes.
+TEST(ModelDescription, EntityExpansionIsBounded) {
+  std::string dtd = "<?xml version=\"1.0\"?>\n<!DOCTYPE fmiModelDescription [\n<!ENTITY e0 \"lollollollollollollollollollol\">\n";
+  for (int i = 1; i < 10; ++i) {
+    dtd += "<!ENTITY e" + std::to_string(i) + " \"";
+    for (int k = 0; k < 10; ++k) dtd += "&e" + std::to_string(i - 1) + ";";
+    dtd += "\">\n";
+  }
+  dtd += "]>\n";  // line 13
+  const std::string xml = dtd + "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"&e9;\" guid=\"g\">\n"
+                                "<CoSimulation modelIdentifier=\"m\"/><ModelVariables/></fmiModelDescription>\n";
+  try {
+    const ModelDescription md = parseModelDescription(xml, kOrigin);
+    EXPECT_LT(md.model_name.size(), 1000000u);
+    ADD_FAILURE() << "accepted, model name of " << md.model_name.size() << " characters";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::Fmu);
+    EXPECT_NE(e.message().find("malformed XML"), std::string::npos) << e.what();
+  }
+}
+
 TEST(ModelDescription, PortName) {
   EXPECT_EQ(portName("der(x)"), "der_x_");
   EXPECT_EQ(portName("a.b[1]"), "a_b_1_");
