@@ -2,9 +2,6 @@
 # superblock_use_reference_fmus), then the tests.
 add_subdirectory(fmus)
 
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(SB_TEST_LIBZIP REQUIRED IMPORTED_TARGET libzip)
-
 # The own test FMUs through a dlopen driver (no Superblock code under test: the FMI headers only).
 superblock_add_test(test_testfmu SOURCES test_testfmu.cpp LIBS PkgConfig::SB_TEST_LIBZIP ${CMAKE_DL_LIBS})
 superblock_use_test_fmus(test_testfmu)

@@ -3,8 +3,21 @@
 set(_cli_helpers "${PROJECT_SOURCE_DIR}/tests/cli/cli_helpers.cpp")
 
 superblock_add_test(test_invalid_corpus SOURCES test_invalid_corpus.cpp ${_cli_helpers}
-  PLUGINS superblock superblock_std superblock_aero superblock_adaptive)
+  PLUGINS superblock superblock_std superblock_aero superblock_adaptive superblock_bad_fmu_corpus)
 target_include_directories(test_invalid_corpus PRIVATE "${PROJECT_SOURCE_DIR}/tests/cli")
+# The bad-FMU cases (tests/fmi/fmus): generated files, and what they need to run.
+set(_has_fmu_block 0)
+if(TARGET superblock_fmi_plugin)
+  set(_has_fmu_block 1)
+  add_dependencies(test_invalid_corpus superblock_fmi_plugin)
+endif()
+set(_has_fmu_info 0)
+if(EXISTS "${PROJECT_SOURCE_DIR}/runner/cmd_fmu.cpp")
+  set(_has_fmu_info 1)
+endif()
+target_compile_definitions(test_invalid_corpus PRIVATE
+  SUPERBLOCK_GENERATED_INVALID_DIR="${SUPERBLOCK_GENERATED_INVALID_DIR}"
+  SUPERBLOCK_HAS_FMU_BLOCK=${_has_fmu_block} SUPERBLOCK_HAS_FMU_INFO=${_has_fmu_info})
 
 superblock_add_test(test_determinism SOURCES test_determinism.cpp ${_cli_helpers}
   LIBS Qt6::Core

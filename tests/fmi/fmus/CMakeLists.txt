@@ -80,6 +80,28 @@ foreach(fmi 2 3)
 endforeach()
 add_custom_target(superblock_test_fmus ALL DEPENDS ${_fmu_files})
 
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SB_TEST_LIBZIP REQUIRED IMPORTED_TARGET GLOBAL libzip)
+
+# The bad-FMU cases of the invalid corpus, generated into SUPERBLOCK_GENERATED_INVALID_DIR next
+# to their diagrams; their .expect files are in tests/data/invalid (fmu_*.expect).
+set(SUPERBLOCK_GENERATED_INVALID_DIR "${PROJECT_BINARY_DIR}/tests/data/invalid" CACHE INTERNAL
+    "Generated cases of the invalid-input corpus")
+add_executable(superblock_bad_fmus bad_fmus.cpp)
+target_link_libraries(superblock_bad_fmus PRIVATE PkgConfig::SB_TEST_LIBZIP)
+set(_bad "${SUPERBLOCK_GENERATED_INVALID_DIR}")
+set(_bad_files "")
+foreach(c corrupt_zip zip_slip missing_binary malformed_xml)
+  list(APPEND _bad_files "${_bad}/fmus/${c}.fmu" "${_bad}/fmu_${c}.json")
+endforeach()
+list(APPEND _bad_files "${_bad}/fmus/Lag.fmu" "${_bad}/fmu_missing_variable.json")
+add_custom_command(OUTPUT ${_bad_files}
+  COMMAND superblock_bad_fmus "${CMAKE_CURRENT_BINARY_DIR}/fmi3/Lag.fmu" "${CMAKE_CURRENT_BINARY_DIR}/fmi2/Lag.fmu" "${_bad}"
+  DEPENDS superblock_bad_fmus "${CMAKE_CURRENT_BINARY_DIR}/fmi3/Lag.fmu" "${CMAKE_CURRENT_BINARY_DIR}/fmi2/Lag.fmu"
+  COMMENT "Writing the bad-FMU corpus cases"
+  VERBATIM)
+add_custom_target(superblock_bad_fmu_corpus ALL DEPENDS ${_bad_files})
+
 function(superblock_use_test_fmus target)
   add_dependencies(${target} superblock_test_fmus)
   target_compile_definitions(${target} PRIVATE SUPERBLOCK_TEST_FMU_DIR="${SUPERBLOCK_TEST_FMU_DIR}")
