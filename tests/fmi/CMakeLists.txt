@@ -18,3 +18,9 @@ superblock_use_reference_fmus(test_fmi_core)
 superblock_add_test(test_fmu_info SOURCES test_fmu_info.cpp PLUGINS superblock)
 superblock_use_test_fmus(test_fmu_info)
 superblock_use_reference_fmus(test_fmu_info)
+
+# The test FMUs' model descriptions against their binaries (through openFmu), and the Reference
+# FMUs as co-simulation against their <Model>_out.csv (skipped when ../shared/reference-fmus is absent).
+superblock_add_test(test_testfmu_open SOURCES test_testfmu_open.cpp LIBS superblock_fmi ${CMAKE_DL_LIBS})
+superblock_use_test_fmus(test_testfmu_open)
+superblock_use_reference_fmus(test_testfmu_open)

@@ -74,13 +74,25 @@ class Cs {
       ASSERT_EQ(dl_.fn<fmi2ExitInitializationModeTYPE>("fmi2ExitInitializationMode")(i2_), fmi2OK);
     }
   }
-  bool step(double t, double h) {
+  // An FMU may ask to end the simulation at a step (Stair at counter 10): FMI 3 says so in
+  // terminateSimulation, FMI 2 returns fmi2Discard with fmi2Terminated true; that step's outputs count.
+  enum class Step { Ok, Terminated, Failed };
+  Step step(double t, double h) {
     if (v3()) {
-      fmi3Boolean event, terminate, early;
-      fmi3Float64 last;
-      return dl_.fn<fmi3DoStepTYPE>("fmi3DoStep")(i3_, t, h, true, &event, &terminate, &early, &last) == fmi3OK;
+      fmi3Boolean event = false, terminate = false, early = false;
+      fmi3Float64 last = 0;
+      if (dl_.fn<fmi3DoStepTYPE>("fmi3DoStep")(i3_, t, h, true, &event, &terminate, &early, &last) != fmi3OK)
+        return Step::Failed;
+      return terminate ? Step::Terminated : Step::Ok;
     }
-    return dl_.fn<fmi2DoStepTYPE>("fmi2DoStep")(i2_, t, h, fmi2True) == fmi2OK;
+    const fmi2Status s = dl_.fn<fmi2DoStepTYPE>("fmi2DoStep")(i2_, t, h, fmi2True);
+    if (s == fmi2OK) return Step::Ok;
+    fmi2Boolean terminated = fmi2False;
+    if (s == fmi2Discard &&
+        dl_.fn<fmi2GetBooleanStatusTYPE>("fmi2GetBooleanStatus")(i2_, fmi2Terminated, &terminated) == fmi2OK &&
+        terminated)
+      return Step::Terminated;
+    return Step::Failed;
   }
   // Float64/Real, Int32/Integer and Boolean variables; false when the FMU refuses.
   bool get(const fmi::Variable& v, double& out) {
@@ -234,16 +246,24 @@ void matchReference(int version, const std::string& model) {
   Cs cs(u, dl);
   ASSERT_TRUE(cs.ok());
   cs.init(ref.rows[0][0]);
+  std::size_t compared = 0;
   for (std::size_t r = 0; r < ref.rows.size(); ++r) {
-    if (r > 0) ASSERT_TRUE(cs.step(ref.rows[r - 1][0], ref.rows[r][0] - ref.rows[r - 1][0])) << "t = " << ref.rows[r][0];
+    if (r > 0) {
+      const Cs::Step s = cs.step(ref.rows[r - 1][0], ref.rows[r][0] - ref.rows[r - 1][0]);
+      ASSERT_NE(s, Cs::Step::Failed) << "t = " << ref.rows[r][0];
+      // The reference output ends where the FMU asked to terminate.
+      if (s == Cs::Step::Terminated) EXPECT_EQ(r + 1, ref.rows.size()) << "terminated at t = " << ref.rows[r][0];
+    }
     for (std::size_t c = 0; c < columns.size(); ++c) {
       double value = NAN;
       ASSERT_TRUE(cs.get(*columns[c], value));
       const double want = ref.rows[r][c + 1];
       ASSERT_NEAR(value, want, 1e-6 * std::max(1.0, std::abs(want)))
           << columns[c]->name << " at t = " << ref.rows[r][0];
+      ++compared;
     }
   }
+  EXPECT_EQ(compared, columns.size() * ref.rows.size());
 }
 
 TEST(ReferenceFmus, CoSimulationMatchesTheShippedOutputs) {
