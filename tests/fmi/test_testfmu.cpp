@@ -37,7 +37,7 @@ namespace {
 
 // Value references of lag_model.h (the model description says the same: ArchiveMatchesBinary).
 enum : unsigned { U = 1, X = 2, DER_X = 3, Y = 4, W = 5, COUNT = 6, LATE = 7, Z = 8,
-                  TAU = 10, K = 11, LEVEL = 12, X0 = 13, T_EVENT = 14, RESET = 15, TRIP = 16 };
+                  TAU = 10, K = 11, LEVEL = 12, X0 = 13, T_EVENT = 14, RESET = 15, TRIP = 16, V = 17, KV = 18 };
 
 class Library {
  public:
@@ -377,6 +377,33 @@ TEST(TestFmuFmi3, WrongTokenIsRefusedWithAMessage) {
             nullptr);
 }
 
+TEST(TestFmuFmi3Cs, ArrayInputAndOutput) {
+  Fmu3 f("LagArray");
+  f.inst = f.instantiateCs(tokenOf(3, "LagArray"));
+  ASSERT_NE(f.inst, nullptr) << f.joinedLog();
+  const fmi3ValueReference v = V, kv = KV;
+  double got[4] = {0, 0, 0, 0};
+  ASSERT_EQ(f.getFloat64(f.inst, &v, 1, got, 3), fmi3OK);
+  EXPECT_EQ(std::vector<double>(got, got + 3), (std::vector<double>{1, 2, 3}));  // start="1 2 3"
+  const double in[3] = {4, -5, 0.5};
+  ASSERT_EQ(f.setFloat64(f.inst, &v, 1, in, 3), fmi3OK);
+  ASSERT_EQ(f.set(U, 1.0), fmi3OK);
+  ASSERT_EQ(f.init(), fmi3OK);
+  ASSERT_EQ(f.step(0.0, 0.5), fmi3OK);
+  ASSERT_EQ(f.getFloat64(f.inst, &kv, 1, got, 3), fmi3OK);
+  EXPECT_EQ(std::vector<double>(got, got + 3), (std::vector<double>{8, -10, 1}));  // k v, k = 2
+  ASSERT_EQ(f.set(K, -1.0), fmi3OK);
+  // A scalar and an array in one call: 1 + 3 values.
+  const fmi3ValueReference both[2] = {Y, KV};
+  ASSERT_EQ(f.getFloat64(f.inst, both, 2, got, 4), fmi3OK);
+  EXPECT_NEAR(got[0], 1.0 - std::exp(-0.5), 1e-14);
+  EXPECT_EQ(std::vector<double>(got + 1, got + 4), (std::vector<double>{-4, 5, -0.5}));
+  // nValues must be the elements' count, never more or less (the FMU writes no further).
+  EXPECT_EQ(f.getFloat64(f.inst, &kv, 1, got, 2), fmi3Error);
+  EXPECT_EQ(f.getFloat64(f.inst, &kv, 1, got, 4), fmi3Error);
+  EXPECT_EQ(f.setFloat64(f.inst, &kv, 1, in, 3), fmi3Error);  // an output
+}
+
 // ================= FMI 3 model exchange =================
 
 TEST(TestFmuFmi3Me, DerivativesIndicatorsAndEvents) {
@@ -597,13 +624,17 @@ TEST(TestFmuBinaries, ExportEveryStandardFunctionAndNothingElse) {
     EXPECT_STREQ(l2.fn<fmi2GetTypesPlatformTYPE>("fmi2GetTypesPlatform")(), "default");
     EXPECT_STREQ(l3.fn<fmi3GetVersionTYPE>("fmi3GetVersion")(), "3.0");
   }
+  Library array(testFmuBinary(3, "LagArray"));
+  for (const char* f : kFmi3Functions) EXPECT_NE(array.symbol(f), nullptr) << f;
   EXPECT_EQ(std::size(kFmi2Functions), 44u);
   EXPECT_EQ(std::size(kFmi3Functions), 75u);
 }
 
 TEST(TestFmuArchives, HoldTheModelDescriptionAndThePlatformBinary) {
   for (const int fmi : {2, 3}) {
-    for (const std::string name : {"Lag", "LagCrash", "LagHang", "LagOnce"}) {
+    std::vector<std::string> names{"Lag", "LagCrash", "LagHang", "LagOnce"};
+    if (fmi == 3) names.push_back("LagArray");
+    for (const std::string& name : names) {
       SCOPED_TRACE("fmi" + std::to_string(fmi) + "/" + name);
       const Archive a = readArchive(testFmu(fmi, name));
       const std::string binary = std::string("binaries/") + (fmi == 2 ? "linux64/" : "x86_64-linux/") + name + ".so";
@@ -617,8 +648,10 @@ TEST(TestFmuArchives, HoldTheModelDescriptionAndThePlatformBinary) {
                 std::string::npos);
       const bool trips = name == "LagCrash" || name == "LagHang";
       EXPECT_EQ(a.model_description.find("name=\"trip_time\"") != std::string::npos, trips);
+      EXPECT_EQ(a.model_description.find("<Dimension start=\"3\"/>") != std::string::npos, name == "LagArray");
     }
   }
+  EXPECT_FALSE(fs::exists(testFmu(2, "LagArray")));  // FMI 2 has no arrays
   EXPECT_NE(tokenOf(2, "Lag"), tokenOf(3, "Lag"));
   EXPECT_NE(tokenOf(3, "Lag"), tokenOf(3, "LagOnce"));
 }

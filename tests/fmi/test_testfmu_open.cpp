@@ -94,7 +94,14 @@ class Cs {
       return Step::Terminated;
     return Step::Failed;
   }
-  // Float64/Real, Int32/Integer and Boolean variables; false when the FMU refuses.
+  // Every element of a Float64 variable (FMI 3 arrays: v.size() of them).
+  bool getAll(const fmi::Variable& v, std::vector<double>& out) {
+    out.assign(v.size(), NAN);
+    if (v.type != fmi::Type::Float64 || !v3()) return out.size() == 1 && get(v, out[0]);
+    const std::uint32_t vr = v.vr;
+    return dl_.fn<fmi3GetFloat64TYPE>("fmi3GetFloat64")(i3_, &vr, 1, out.data(), out.size()) == fmi3OK;
+  }
+  // Float64/Real, Int32/Integer and Boolean scalars; false when the FMU refuses.
   bool get(const fmi::Variable& v, double& out) {
     const std::uint32_t vr = v.vr;
     switch (v.type) {
@@ -135,9 +142,11 @@ class Cs {
   fmi2CallbackFunctions cb_{quiet2, std::calloc, std::free, nullptr, nullptr};
 };
 
-double startValue(const fmi::Variable& v) {
-  if (v.type == fmi::Type::Boolean) return v.start.at(0) == "true" || v.start.at(0) == "1" ? 1.0 : 0.0;
-  return std::stod(v.start.at(0));
+std::vector<double> startValues(const fmi::Variable& v) {
+  std::vector<double> out;
+  for (const std::string& s : v.start)
+    out.push_back(v.type == fmi::Type::Boolean ? (s == "true" || s == "1" ? 1.0 : 0.0) : std::stod(s));
+  return out;
 }
 
 std::set<std::string> names(const fmi::ModelDescription& md, const std::vector<fmi::Unknown>& unknowns) {
@@ -148,7 +157,9 @@ std::set<std::string> names(const fmi::ModelDescription& md, const std::vector<f
 
 TEST(TestFmuDescription, MatchesTheBinary) {
   for (const int version : {2, 3}) {
-    for (const std::string name : {"Lag", "LagCrash", "LagHang", "LagOnce"}) {
+    std::vector<std::string> models{"Lag", "LagCrash", "LagHang", "LagOnce"};
+    if (version == 3) models.push_back("LagArray");
+    for (const std::string& name : models) {
       SCOPED_TRACE("fmi" + std::to_string(version) + "/" + name);
       const fmi::UnpackedFmu u = fmi::openFmu(sbtest::fmus::testFmu(version, name));
       const fmi::ModelDescription& md = u.description;
@@ -165,20 +176,32 @@ TEST(TestFmuDescription, MatchesTheBinary) {
       EXPECT_EQ(md.default_experiment.step_size, 0.1);
       EXPECT_EQ(md.number_of_event_indicators, 1u);
       const bool trips = name == "LagCrash" || name == "LagHang";
-      EXPECT_EQ(md.variables.size(), trips ? 16u : 15u);
+      const bool arrays = name == "LagArray";
+      EXPECT_EQ(md.variables.size(), trips ? 16u : arrays ? 17u : 15u);
       EXPECT_EQ(md.find("trip_time") >= 0, trips);
+      if (arrays) {
+        const fmi::Variable& v = md.variables.at(static_cast<std::size_t>(md.find("v")));
+        const fmi::Variable& kv = md.variables.at(static_cast<std::size_t>(md.find("kv")));
+        EXPECT_EQ(v.dimensions, std::vector<std::size_t>{3});
+        EXPECT_EQ(kv.dimensions, std::vector<std::size_t>{3});
+        EXPECT_EQ(v.causality, fmi::Causality::Input);
+        EXPECT_EQ(kv.causality, fmi::Causality::Output);
+      }
 
       // Structure: y depends on the state only (no feedthrough), w on the input.
       const int x = md.find("x"), u_in = md.find("u");
       ASSERT_GE(x, 0);
       ASSERT_GE(u_in, 0);
-      EXPECT_EQ(names(md, md.outputs), (std::set<std::string>{"y", "w", "count", "late"}));
+      std::set<std::string> outputs{"y", "w", "count", "late"};
+      if (arrays) outputs.insert("kv");
+      EXPECT_EQ(names(md, md.outputs), outputs);
       for (const auto& o : md.outputs) {
         const std::string& n = md.variables[o.variable].name;
         ASSERT_TRUE(o.dependencies.has_value()) << n;
         if (n == "y") EXPECT_EQ(*o.dependencies, std::vector<std::size_t>{static_cast<std::size_t>(x)});
         if (n == "w") EXPECT_EQ(*o.dependencies, std::vector<std::size_t>{static_cast<std::size_t>(u_in)});
         if (n == "count" || n == "late") EXPECT_TRUE(o.dependencies->empty());
+        if (n == "kv") EXPECT_EQ(*o.dependencies, std::vector<std::size_t>{static_cast<std::size_t>(md.find("v"))});
       }
       ASSERT_EQ(md.continuous_state_derivatives.size(), 1u);
       const fmi::Variable& der = md.variables[md.continuous_state_derivatives[0].variable];
@@ -192,9 +215,9 @@ TEST(TestFmuDescription, MatchesTheBinary) {
       Cs cs(u, dl);
       ASSERT_TRUE(cs.ok()) << "the binary refuses the model description's token";
       for (const fmi::Variable& v : md.variables) {
-        double value = NAN;
-        EXPECT_TRUE(cs.get(v, value)) << v.name;
-        if (!v.start.empty()) EXPECT_EQ(value, startValue(v)) << v.name;
+        std::vector<double> values;
+        EXPECT_TRUE(cs.getAll(v, values)) << v.name;
+        if (!v.start.empty()) EXPECT_EQ(values, startValues(v)) << v.name;
       }
       EXPECT_EQ(md.variables[md.find("tau")].variability, fmi::Variability::Fixed);
       EXPECT_EQ(md.variables[md.find("k")].variability, fmi::Variability::Tunable);

@@ -5,6 +5,7 @@
 #   LagCrash  Lag that raises SIGSEGV once the time reaches its parameter trip_time
 #   LagHang   Lag that sleeps forever once the time reaches trip_time
 #   LagOnce   Lag with canBeInstantiatedOnlyOncePerProcess="true" (refuses a second live instance)
+#   LagArray  (FMI 3 only) Lag with an array input v[3] and an array output kv = k * v
 # into ${SUPERBLOCK_TEST_FMU_DIR}/fmi<2|3>/<Name>.fmu. A test that uses them calls
 # superblock_use_test_fmus(<target>): it builds them first and defines SUPERBLOCK_TEST_FMU_DIR.
 # The Reference FMUs: reference_fmus.cmake (superblock_use_reference_fmus). The bad-FMU corpus
@@ -12,7 +13,7 @@
 enable_language(C)
 
 set(SUPERBLOCK_TEST_FMU_DIR "${CMAKE_CURRENT_BINARY_DIR}" CACHE INTERNAL "The built test FMUs: fmi<2|3>/<Name>.fmu")
-set(SUPERBLOCK_TEST_FMU_NAMES Lag LagCrash LagHang LagOnce CACHE INTERNAL "The test FMUs")
+set(SUPERBLOCK_TEST_FMU_NAMES Lag LagCrash LagHang LagOnce CACHE INTERNAL "The test FMUs of FMI 2 and 3")
 
 set(_fmu_files "")
 foreach(fmi 2 3)
@@ -21,7 +22,11 @@ foreach(fmi 2 3)
   else()
     set(_platform x86_64-linux)
   endif()
-  foreach(model IN LISTS SUPERBLOCK_TEST_FMU_NAMES)
+  set(_models ${SUPERBLOCK_TEST_FMU_NAMES})
+  if(fmi EQUAL 3)
+    list(APPEND _models LagArray)
+  endif()
+  foreach(model IN LISTS _models)
     set(_stage "${CMAKE_CURRENT_BINARY_DIR}/stage/fmi${fmi}/${model}")
     set(_fmu "${CMAKE_CURRENT_BINARY_DIR}/fmi${fmi}/${model}.fmu")
     set(_target superblock_testfmu_fmi${fmi}_${model})
@@ -32,9 +37,17 @@ foreach(fmi 2 3)
     set(LAG_ONCE false)
     set(LAG_FMI2_EXTRA "")
     set(LAG_FMI3_EXTRA "")
+    set(LAG_FMI3_EXTRA_OUTPUTS "")
+    set(LAG_FMI3_EXTRA_INITIAL "")
     set(_defines LAG_TOKEN="${LAG_TOKEN}")
     if(model STREQUAL "Lag")
       set(LAG_DESCRIPTION "First-order lag x' = (u - x)/tau with a feedthrough output, a state event and a time event")
+    elseif(model STREQUAL "LagArray")
+      set(LAG_DESCRIPTION "Lag with an array input v and an array output kv = k v")
+      list(APPEND _defines LAG_ARRAY)
+      set(LAG_FMI3_EXTRA "    <Float64 name=\"v\" valueReference=\"17\" causality=\"input\" variability=\"continuous\" start=\"1 2 3\" description=\"An array input\"><Dimension start=\"3\"/></Float64>\n    <Float64 name=\"kv\" valueReference=\"18\" causality=\"output\" variability=\"continuous\" initial=\"calculated\" description=\"k v\"><Dimension start=\"3\"/></Float64>\n")
+      set(LAG_FMI3_EXTRA_OUTPUTS "    <Output valueReference=\"18\" dependencies=\"17\"/>\n")
+      set(LAG_FMI3_EXTRA_INITIAL "    <InitialUnknown valueReference=\"18\" dependencies=\"11 17\"/>\n")
     elseif(model STREQUAL "LagOnce")
       set(LAG_DESCRIPTION "Lag that can be instantiated only once per process")
       set(LAG_ONCE true)

@@ -188,24 +188,37 @@ fmi3Status fmi3Reset(fmi3Instance instance) {
   return fmi3OK;
 }
 
-/* Float64, Int32 and Boolean have variables; every variable is a scalar (nValues == nValueReferences). */
+/* Float64, Int32 and Boolean have variables; Float64 arrays (LagArray) take lagElements values each,
+ * the others one. */
 fmi3Status fmi3GetFloat64(fmi3Instance instance, const fmi3ValueReference valueReferences[],
                           size_t nValueReferences, fmi3Float64 values[], size_t nValues) {
   Instance* i = (Instance*)instance;
-  const char* why = "";
-  if (nValues != nValueReferences) return fail(i, "fmi3GetFloat64", "every variable is a scalar: nValues must equal nValueReferences");
-  for (size_t k = 0; k < nValueReferences; ++k)
-    if (!lagGetReal(&i->m, valueReferences[k], &values[k], &why)) return fail(i, "fmi3GetFloat64", why);
+  const char* why = "no Float64 variable has this value reference";
+  size_t at = 0;
+  for (size_t k = 0; k < nValueReferences; ++k) {
+    const size_t n = lagElements(valueReferences[k]);
+    if (n == 0) return fail(i, "fmi3GetFloat64", why);
+    if (at + n > nValues) return fail(i, "fmi3GetFloat64", "nValues is smaller than the variables' elements");
+    for (size_t e = 0; e < n; ++e)
+      if (!lagGetElement(&i->m, valueReferences[k], e, &values[at++], &why)) return fail(i, "fmi3GetFloat64", why);
+  }
+  if (at != nValues) return fail(i, "fmi3GetFloat64", "nValues is not the variables' number of elements");
   return fmi3OK;
 }
 
 fmi3Status fmi3SetFloat64(fmi3Instance instance, const fmi3ValueReference valueReferences[],
                           size_t nValueReferences, const fmi3Float64 values[], size_t nValues) {
   Instance* i = (Instance*)instance;
-  const char* why = "";
-  if (nValues != nValueReferences) return fail(i, "fmi3SetFloat64", "every variable is a scalar: nValues must equal nValueReferences");
-  for (size_t k = 0; k < nValueReferences; ++k)
-    if (!lagSetReal(&i->m, valueReferences[k], values[k], &why)) return fail(i, "fmi3SetFloat64", why);
+  const char* why = "no Float64 variable has this value reference";
+  size_t at = 0;
+  for (size_t k = 0; k < nValueReferences; ++k) {
+    const size_t n = lagElements(valueReferences[k]);
+    if (n == 0) return fail(i, "fmi3SetFloat64", why);
+    if (at + n > nValues) return fail(i, "fmi3SetFloat64", "nValues is smaller than the variables' elements");
+    for (size_t e = 0; e < n; ++e)
+      if (!lagSetElement(&i->m, valueReferences[k], e, values[at++], &why)) return fail(i, "fmi3SetFloat64", why);
+  }
+  if (at != nValues) return fail(i, "fmi3SetFloat64", "nValues is not the variables' number of elements");
   return fmi3OK;
 }
 

@@ -28,6 +28,7 @@ void lagInit(LagModel* m) {
   m->t_event = 1.5;
   m->trip_time = 1.0;
   m->reset = false;
+  for (int i = 0; i < LAG_ARRAY_SIZE; ++i) m->v[i] = i + 1.0;
   m->x = m->x0;
   m->count = 0;
   m->late = false;
@@ -163,6 +164,51 @@ bool lagExitInit(LagModel* m, const char** why) {
   m->late = reached(m->time, m->t_event);
   m->phase = LAG_RUNNING;
   return true;
+}
+
+size_t lagElements(unsigned vr) {
+#ifdef LAG_ARRAY
+  if (vr == VR_V || vr == VR_KV) return LAG_ARRAY_SIZE;
+#endif
+  double unused;
+  const char* why;
+  LagModel probe;
+  lagInit(&probe);
+  return lagGetReal(&probe, vr, &unused, &why) ? 1 : 0;
+}
+
+bool lagSetElement(LagModel* m, unsigned vr, size_t element, double value, const char** why) {
+#ifdef LAG_ARRAY
+  if (vr == VR_V) {
+    if (!isfinite(value)) {
+      *why = "the value is not finite";
+      return false;
+    }
+    m->v[element] = value;
+    return true;
+  }
+  if (vr == VR_KV) {
+    *why = "the variable is not settable (an output)";
+    return false;
+  }
+#endif
+  (void)element;
+  return lagSetReal(m, vr, value, why);
+}
+
+bool lagGetElement(const LagModel* m, unsigned vr, size_t element, double* value, const char** why) {
+#ifdef LAG_ARRAY
+  if (vr == VR_V) {
+    *value = m->v[element];
+    return true;
+  }
+  if (vr == VR_KV) {
+    *value = m->k * m->v[element];
+    return true;
+  }
+#endif
+  (void)element;
+  return lagGetReal(m, vr, value, why);
 }
 
 void lagSetTime(LagModel* m, double t) {

@@ -11,7 +11,8 @@
  * Co-simulation integrates exactly (u held over the step), crossings and the time event included,
  * so its outputs are the analytic solution. Variants (compile definitions): LAG_CRASH raises
  * SIGSEGV, LAG_HANG sleeps forever, once the time reaches the parameter trip_time; LAG_ONCE refuses
- * a second live instance in the process (canBeInstantiatedOnlyOncePerProcess).
+ * a second live instance in the process (canBeInstantiatedOnlyOncePerProcess); LAG_ARRAY (FMI 3
+ * only) adds an array input v[3] (start 1 2 3) and an array output kv = k * v (feedthrough).
  *
  * Call order: lagInit, lagSetReal/lagSetInt/lagSetBool (parameters, inputs), lagExitInit, then
  * per step lagDoStep (co-simulation) or lagSetTime/lagSetState/lagDerivative/lagEventUpdate (model
@@ -39,8 +40,12 @@ enum {
   VR_X0 = 13,
   VR_T_EVENT = 14,
   VR_RESET = 15,
-  VR_TRIP_TIME = 16
+  VR_TRIP_TIME = 16,
+  VR_V = 17,
+  VR_KV = 18
 };
+
+#define LAG_ARRAY_SIZE 3
 
 typedef enum { LAG_INSTANTIATED, LAG_INIT, LAG_RUNNING, LAG_TERMINATED } LagPhase;
 
@@ -48,6 +53,7 @@ typedef struct {
   LagPhase phase;
   double time;
   double u, x;
+  double v[LAG_ARRAY_SIZE];
   double tau, k, level, x0, t_event, trip_time;
   bool reset;
   int count;
@@ -64,6 +70,12 @@ bool lagGetInt(const LagModel* m, unsigned vr, int* value, const char** why);
 bool lagSetBool(LagModel* m, unsigned vr, bool value, const char** why);
 bool lagGetBool(const LagModel* m, unsigned vr, bool* value, const char** why);
 bool lagExitInit(LagModel* m, const char** why);
+
+/* Elements of a Float64 variable: LAG_ARRAY_SIZE for v and kv (LAG_ARRAY), else 1; 0: no such
+ * variable. Array elements are set and read one at a time (`element` < lagElements). */
+size_t lagElements(unsigned vr);
+bool lagSetElement(LagModel* m, unsigned vr, size_t element, double value, const char** why);
+bool lagGetElement(const LagModel* m, unsigned vr, size_t element, double* value, const char** why);
 
 /* Model exchange. */
 void lagSetTime(LagModel* m, double t);
