@@ -15,6 +15,11 @@ enable_language(C)
 set(SUPERBLOCK_TEST_FMU_DIR "${CMAKE_CURRENT_BINARY_DIR}" CACHE INTERNAL "The built test FMUs: fmi<2|3>/<Name>.fmu")
 set(SUPERBLOCK_TEST_FMU_NAMES Lag LagCrash LagHang LagOnce CACHE INTERNAL "The test FMUs of FMI 2 and 3")
 
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SB_TEST_LIBZIP REQUIRED IMPORTED_TARGET GLOBAL libzip)
+add_executable(superblock_pack_fmu pack_fmu.cpp)
+target_link_libraries(superblock_pack_fmu PRIVATE PkgConfig::SB_TEST_LIBZIP)
+
 set(_fmu_files "")
 foreach(fmi 2 3)
   if(fmi EQUAL 2)
@@ -78,23 +83,17 @@ foreach(fmi 2 3)
     # Only the fmi* functions are exported; the link fails on a missing definition.
     target_link_options(${_target} PRIVATE "LINKER:--no-undefined")
 
-    # A fixed mtime: the same binary gives the same archive bytes (the unpack cache's key).
+    # libzip with a fixed time stamp (pack_fmu.cpp): the same files give the same archive bytes.
     add_custom_command(OUTPUT "${_fmu}"
       COMMAND ${CMAKE_COMMAND} -E make_directory "${CMAKE_CURRENT_BINARY_DIR}/fmi${fmi}"
-      COMMAND ${CMAKE_COMMAND} -E rm -f "${_fmu}"
-      COMMAND ${CMAKE_COMMAND} -E tar cf "${_fmu}" --format=zip "--mtime=2000-01-01 00:00:00 UTC"
-              modelDescription.xml "binaries/${_platform}/${model}.so"
-      WORKING_DIRECTORY "${_stage}"
-      DEPENDS ${_target} "${_stage}/modelDescription.xml"
+      COMMAND superblock_pack_fmu "${_fmu}" "${_stage}" modelDescription.xml "binaries/${_platform}/${model}.so"
+      DEPENDS superblock_pack_fmu ${_target} "${_stage}/modelDescription.xml"
       COMMENT "Packing test FMU fmi${fmi}/${model}.fmu"
       VERBATIM)
     list(APPEND _fmu_files "${_fmu}")
   endforeach()
 endforeach()
 add_custom_target(superblock_test_fmus ALL DEPENDS ${_fmu_files})
-
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(SB_TEST_LIBZIP REQUIRED IMPORTED_TARGET GLOBAL libzip)
 
 # The bad-FMU cases of the invalid corpus, generated into SUPERBLOCK_GENERATED_INVALID_DIR next
 # to their diagrams; their .expect files are in tests/data/invalid (fmu_*.expect).
