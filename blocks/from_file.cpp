@@ -223,8 +223,8 @@ class FromFile final : public Block, public Memoryless {
         double ignored = 0.0;
         for (std::size_t k = 0; k < fields.size(); ++k)
           if (fields[k].empty() || parseFinite(fields[k], ignored))
-            p.fail("file", at + "line " + std::to_string(lineno) + ": expected a header line naming the columns (time first), found '" +
-                               fields[k] + "' in field " + std::to_string(k + 1));
+            p.fail("file", at + "line " + std::to_string(lineno) + ": expected a header line naming the columns (time first), found " +
+                               (fields[k].empty() ? "an empty field" : "a number") + " in field " + std::to_string(k + 1));
         if (fields.size() < 2) p.fail("file", at + "the header names " + std::to_string(fields.size()) + " column; expected time and at least one more");
         names = fields;
         continue;
@@ -236,7 +236,7 @@ class FromFile final : public Block, public Memoryless {
       for (std::size_t k = 0; k < fields.size(); ++k)
         if (!parseFinite(fields[k], row[k]))
           p.fail("file", at + "line " + std::to_string(lineno) + ": field " + std::to_string(k + 1) + " ('" + names[k] +
-                             "') '" + fields[k] + "' is not a finite number");
+                             "') is not a finite number");
       if (rows > 0 && !(row[0] > flat[(rows - 1) * names.size()]))
         p.fail("file", at + "line " + std::to_string(lineno) + ": time " + num(row[0]) +
                            " is not greater than the previous time " + num(flat[(rows - 1) * names.size()]) +

@@ -84,8 +84,9 @@ Eigen::MatrixXd readCsv(const std::string& file, const Params& p) {
         expected = fields.size();
         continue;
       }
+      // No file content in the message: a diagram may name a file its reader must not see.
       p.fail("file", prefix + "line " + std::to_string(lineno) + ": field " + std::to_string(bad + 1) +
-                         " '" + fields[bad] + "' is not a number");
+                         " is not a number");
     }
     header_allowed = false;
     if (expected == 0) expected = fields.size();

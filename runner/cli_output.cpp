@@ -4,6 +4,8 @@
 #include <iostream>
 #include <sstream>
 
+#include "superblock/host/output_files.hpp"
+
 #include "superblock/sdk/error.hpp"
 
 namespace superblock::cli {
@@ -13,10 +15,7 @@ void writeText(const std::string& text, const std::string& file) {
     std::cout << text;
     return;
   }
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  out << text;
-  out.close();
-  if (!out) throw Error(ErrorCode::Io, {file, "", ""}, "cannot write the file");
+  output::writeFileReplacing(file, text);
 }
 
 std::string readText(const std::string& file) {

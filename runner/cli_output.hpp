@@ -6,7 +6,8 @@
 
 namespace superblock::cli {
 
-// Writes `text` to `file` (replacing it), or to stdout when `file` is empty. Throws Error(Io).
+// Writes `text` to `file` (a new file renamed over it: output_files.hpp), or to stdout when `file`
+// is empty. Throws Error(Io).
 void writeText(const std::string& text, const std::string& file);
 
 // The whole file; throws Error(Io) naming it when it cannot be read.

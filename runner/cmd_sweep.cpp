@@ -11,6 +11,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "superblock/host/engine.hpp"
+#include "superblock/host/output_files.hpp"
 #include "superblock/host/registry.hpp"
 #include "superblock/host/sweep.hpp"
 #include "sweep_mpi.hpp"
@@ -31,13 +32,6 @@ void runPool(Worklist& list, unsigned threads, const std::function<void(std::siz
   std::vector<std::jthread> pool;
   for (unsigned t = 1; t < threads; ++t) pool.emplace_back(loop);
   loop();
-}
-
-void writeText(const fs::path& file, const std::string& text) {
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  out << text;
-  out.close();
-  if (!out) throw Error(ErrorCode::Io, {file.string(), "", "", -1.0}, "cannot write " + file.string());
 }
 
 unsigned threadOption(const QCommandLineParser& parser, bool mpi) {
@@ -116,27 +110,32 @@ int sweepCommand(const QStringList& args) {
     auto prepare = [&](mpi::Placement at, const mpi::Session* session) {
       layout = sweep::Layout::probe(spec, registry);
       if (at.rank == 0) {
-        std::error_code ec;
-        fs::create_directories(out, ec);
-        if (!fs::is_directory(out))
-          throw Error(ErrorCode::Io, {out.string(), "", "", -1.0}, "cannot create the output folder " + out.string());
+        output::makeOutputFolder(out);  // a folder others can write could hold forged results
         if (parser.isSet("resume")) {
-          if (fs::exists(out / "manifest.json")) {
-            std::ifstream in(out / "manifest.json");
+          std::error_code ec;
+          const fs::path manifest = out / "manifest.json";
+          // Rows are kept only with the manifest that says which sweep wrote them.
+          if (fs::exists(results, ec) && !fs::exists(manifest, ec))
+            throw Error(ErrorCode::Usage, {manifest.string(), "", "", -1.0},
+                        "cannot --resume " + results.string() + ": " + manifest.string() +
+                            " is missing, so nothing shows which sweep wrote the rows (move the folder away, or "
+                            "run without --resume)");
+          if (fs::exists(manifest, ec)) {
+            std::ifstream in(manifest);  // in the folder checked above: this user's own file
             const nlohmann::json old = nlohmann::json::parse(in, nullptr, false);
             if (!old.is_object() || old.value("/sweep/hash"_json_pointer, std::string()) != spec.hash ||
                 old.value("/diagram/hash"_json_pointer, std::string()) != layout.diagram_hash)
-              throw Error(ErrorCode::Usage, {(out / "manifest.json").string(), "/sweep/hash", "", -1.0},
+              throw Error(ErrorCode::Usage, {manifest.string(), "/sweep/hash", "", -1.0},
                           "the sweep file or its diagram changed since " + out.string() +
                               " was written; expected the same sweep to --resume (or run it afresh without --resume)");
           }
-          resume = sweep::resumeResults(results, layout);
+          resume = sweep::resumeResults(results, layout, spec);
           first = resume.done;
         }
         std::vector<std::string> command_line;
         for (const QString& a : args) command_line.push_back(a.toStdString());
-        writeText(out / "manifest.json",
-                  sweep::manifest(spec, layout, registry, command_line, threads, at.size).dump(2) + "\n");
+        output::writeFileReplacing(out / "manifest.json",
+                                   sweep::manifest(spec, layout, registry, command_line, threads, at.size).dump(2) + "\n");
       }
       if (session) session->broadcast(first);
       dealer = std::make_unique<sweep::CaseDealer>(first, total, at.rank, at.size);
@@ -144,7 +143,7 @@ int sweepCommand(const QStringList& args) {
       // (rank 0 reads its messages every few ms) comes before its threads run dry.
       list = std::make_unique<Worklist>(*dealer, threads + 1, [&box] { box.wake(); });
       if (at.rank == 0) {
-        writer = std::make_unique<sweep::ResultsWriter>(results, layout.headerLine(), first, resume.header);
+        writer = std::make_unique<sweep::ResultsWriter>(results, resume.header ? resume.kept : layout.headerLine(), first);
         progress = std::make_unique<SweepProgress>(total, first, resume.failures, parser.isSet("quiet"));
         failures = resume.failures;
       }

@@ -4,6 +4,7 @@
 #include "superblock/host/drawing.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <map>
 #include <set>
@@ -38,12 +39,35 @@ constexpr const char* kLoopColour = "red";
 constexpr std::size_t kMaxParams = 4;
 constexpr std::size_t kMaxText = 28;
 
+// Marks a label that boost::write_graphviz would write unquoted although DOT reads it as a keyword
+// ("node", "Graph"): the mark makes boost quote it, dot() removes it afterwards. recordText and
+// labelText turn control characters into spaces, so the mark is never a user's.
+constexpr char kQuoteMark = '\x01';
+
+bool isDotKeyword(const std::string& s) {
+  std::string lower;
+  for (char c : s) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return lower == "node" || lower == "edge" || lower == "graph" || lower == "digraph" || lower == "subgraph" ||
+         lower == "strict";
+}
+
+// A user's text as a complete DOT label (boost escapes the quotes): backslashes doubled, so that
+// "x\\" stays text instead of escaping the closing quote, and a keyword quoted.
+std::string labelText(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '\\') out += '\\';
+    out += static_cast<unsigned char>(c) < 0x20 || c == 0x7f ? ' ' : c;
+  }
+  return isDotKeyword(out) ? kQuoteMark + out : out;
+}
+
 // Text inside a record field: the record syntax characters escaped.
 std::string recordText(const std::string& s) {
   std::string out;
   for (char c : s) {
     if (c == '{' || c == '}' || c == '|' || c == '<' || c == '>' || c == '\\') out += '\\';
-    out += c;
+    out += static_cast<unsigned char>(c) < 0x20 || c == 0x7f ? ' ' : c;
   }
   return out;
 }
@@ -116,7 +140,7 @@ class Drawer {
   std::string dot() {
     Graph g(0);
     boost::get_property(g, boost::graph_name) = "superblock";
-    std::string label = root_.name;
+    std::string label = labelText(root_.name);
     for (const auto& loop : facts_.loops) {
       std::string names;
       for (const auto& p : loop) names += (names.empty() ? "" : ", ") + p;
@@ -134,7 +158,9 @@ class Drawer {
     legend(g);
     std::ostringstream out;
     boost::write_graphviz(out, g);
-    return out.str();
+    std::string text = out.str();
+    text.erase(std::remove(text.begin(), text.end(), kQuoteMark), text.end());
+    return text;
   }
 
  private:
@@ -164,7 +190,7 @@ class Drawer {
     const auto& ports = facts_.ports.at(b.path);
     Attrs a;
     if (b.type == "Inport" || b.type == "Outport") {
-      a = {{"shape", "cds"}, {"label", b.id}, {"tooltip", b.path + ": " + b.type}};
+      a = {{"shape", "cds"}, {"label", labelText(b.id)}, {"tooltip", labelText(b.path + ": " + b.type)}};
       a["fillcolor"] = b.type == "Inport" ? "#f0f0ff" : "#fff0f0";
       return a;
     }
@@ -209,7 +235,7 @@ class Drawer {
       label += "|" + right.substr(0, right.size() - 1);
     }
     a["label"] = label + "}";
-    a["tooltip"] = b.path + ": " + b.type;
+    a["tooltip"] = labelText(b.path + ": " + b.type);
     a["fillcolor"] = fill(b.path, b.sample_time);
     if (loop_of_.count(b.path)) {
       a["color"] = kLoopColour;
@@ -227,7 +253,7 @@ class Drawer {
         std::replace(id.begin(), id.end(), '/', '_');
         boost::get_property(child, boost::graph_name) = "cluster_" + id;
         const std::string file = b.sub->pointer.empty() ? b.sub->file.filename().string() : "inline";
-        Attrs ga = {{"label", b.id + ": SuperBlock (" + file + ")"}, {"style", "rounded"},
+        Attrs ga = {{"label", labelText(b.id + ": SuperBlock (" + file + ")")}, {"style", "rounded"},
                     {"fontname", "Helvetica"}};
         if (b.sample_time && b.sample_time->isDiscrete()) {
           ga["label"] += ", " + rateLabel(*b.sample_time);
@@ -235,8 +261,8 @@ class Drawer {
                                                                    : "black";
           ga["penwidth"] = "3";
         }
-        if (!b.enable_states.empty()) ga["label"] += ", enabled (states " + b.enable_states + ")";
-        if (!b.trigger.empty()) ga["label"] += ", triggered (" + b.trigger + ")";
+        if (!b.enable_states.empty()) ga["label"] += labelText(", enabled (states " + b.enable_states + ")");
+        if (!b.trigger.empty()) ga["label"] += labelText(", triggered (" + b.trigger + ")");
         boost::get_property(child, boost::graph_graph_attribute) = ga;
         // The enable and trigger ports: drawn inside the cluster, where the connections end.
         for (const auto& [port, on] : {std::pair{"enable", !b.enable_states.empty()}, std::pair{"trigger", !b.trigger.empty()}}) {

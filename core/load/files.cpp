@@ -16,11 +16,12 @@ fs::path canonicalOf(const fs::path& p) {
 
 Json readDiagramFile(const fs::path& file) {
   const std::string display = file.string();
-  const auto text = readTextFile(file);
+  std::string why;
+  const auto text = readTextFile(file, &why);
   if (!text) {
     std::error_code ec;
     throw Error(ErrorCode::Io, {display, "", ""},
-                fs::exists(file, ec) ? "cannot read the diagram file" : "diagram file not found");
+                fs::exists(file, ec) ? "cannot read the diagram file: it " + why : "diagram file not found");
   }
   return parseJsonText(*text, display);
 }
@@ -47,9 +48,11 @@ std::vector<std::vector<VariableDef>> resolveExtends(Json& doc, std::string& fil
     if (!file.empty()) seen.push_back(canonicalOf(file));
     if (std::find(seen.begin(), seen.end(), canonicalOf(base)) != seen.end())
       throw Error(ErrorCode::Include, {file, "/extends", ""}, "\"extends\" chain returns to " + base_display);
-    const auto text = readTextFile(base);
+    std::string why;
+    const auto text = readTextFile(base, &why);
     if (!text)
-      throw Error(ErrorCode::Include, {file, "/extends", ""}, "cannot read the extended diagram " + base_display);
+      throw Error(ErrorCode::Include, {file, "/extends", ""},
+                  "cannot read the extended diagram " + base_display + ": it " + why);
     Json base_doc = parseJsonText(*text, base_display);
     if (!base_doc.is_object())
       throw Error(ErrorCode::ParamKind, {base_display, "", ""},
@@ -85,12 +88,13 @@ Json readSubDiagram(const Text& written, const Location& where, const std::strin
       throw Error(ErrorCode::Include, where,
                   "recursive superblock: " + list + file + " (a diagram cannot contain itself)");
     }
-  const auto text = readTextFile(file);
+  std::string why;
+  const auto text = readTextFile(file, &why);
   if (!text) {
     std::error_code ec;
     const bool exists = fs::exists(file, ec);
     throw Error(ErrorCode::Include, where,
-                "cannot read sub-diagram file '" + file + "'" + (exists ? "" : ": no such file") + " (written as '" +
+                "cannot read sub-diagram file '" + file + "'" + (exists ? ": it " + why : ": no such file") + " (written as '" +
                     written.text + "', relative to the directory of the file that names it)");
   }
   Json doc;

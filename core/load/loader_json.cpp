@@ -1,10 +1,16 @@
 #include "load/loader_json.hpp"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <set>
 #include <sstream>
 #include <vector>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace superblock::detail {
 
@@ -154,7 +160,13 @@ class DuplicateKeyCheck {
 std::string stripNlohmannPrefix(const std::string& what) {
   // "[json.exception.parse_error.101] parse error at line 2, column 10: syntax error ..."
   const auto colon = what.find(": ");
-  return colon == std::string::npos ? what : what.substr(colon + 2);
+  std::string message = colon == std::string::npos ? what : what.substr(colon + 2);
+  // "...; last read: '<text>'" quotes the file, which the line and column locate already.
+  if (const auto last = message.find("; last read: '"); last != std::string::npos) {
+    const auto end = message.find("'; ", last + 14);  // "; expected ..." may follow
+    message.erase(last, end == std::string::npos ? std::string::npos : end + 1 - last);
+  }
+  return message;
 }
 
 }  // namespace
@@ -190,15 +202,63 @@ Json parseJsonText(const std::string& text, const std::string& file) {
   return doc;
 }
 
-std::optional<std::string> readTextFile(const std::filesystem::path& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) return std::nullopt;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::ostringstream s;
-  s << in.rdbuf();
-  if (in.bad()) return std::nullopt;
-  return s.str();
+namespace {
+
+std::string fileKind(mode_t mode) {
+  if (S_ISDIR(mode)) return "a folder";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISFIFO(mode)) return "a FIFO";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "not a regular file";
+}
+
+std::string whyNotReadable(const struct stat& st, std::uint64_t max_bytes) {
+  if (!S_ISREG(st.st_mode)) return "is " + fileKind(st.st_mode) + ", not a regular file";
+  if (static_cast<std::uint64_t>(st.st_size) > max_bytes)
+    return "is " + std::to_string(st.st_size) + " bytes, above the limit of " + std::to_string(max_bytes) + " bytes";
+  return "";
+}
+
+}  // namespace
+
+std::optional<std::string> readTextFile(const std::filesystem::path& path, std::string* why) {
+  const auto failed = [&](const std::string& reason) -> std::optional<std::string> {
+    if (why) *why = reason;
+    return std::nullopt;
+  };
+  // O_NONBLOCK: opening a FIFO must not wait for a writer; it is refused below.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+  if (fd < 0) return failed(std::string("cannot be opened: ") + std::strerror(errno));
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) return failed(std::string("cannot be examined: ") + std::strerror(errno));
+  if (std::string reason = whyNotReadable(st, kMaxTextFileBytes); !reason.empty()) return failed(reason);
+  std::string text(static_cast<std::size_t>(st.st_size), '\0');
+  std::size_t have = 0;
+  for (;;) {  // to the end of the file, which may have grown since fstat, up to the limit
+    if (have > kMaxTextFileBytes)
+      return failed("grew above the limit of " + std::to_string(kMaxTextFileBytes) + " bytes while read");
+    if (have == text.size())
+      text.resize(std::min<std::size_t>(std::max<std::size_t>(2 * text.size(), 4096), kMaxTextFileBytes + 1));
+    const ssize_t n = ::read(fd, text.data() + have, text.size() - have);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) return failed(std::string("cannot be read: ") + std::strerror(errno));
+    if (n == 0) break;
+    have += static_cast<std::size_t>(n);
+  }
+  text.resize(have);
+  return text;
+}
+
+std::string whyNotDataFile(const std::filesystem::path& path, std::uint64_t max_bytes) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) return "";
+  if (S_ISDIR(st.st_mode)) return "";  // the block says what it expected instead
+  return whyNotReadable(st, max_bytes);
 }
 
 }  // namespace superblock::detail

@@ -2,6 +2,7 @@
 // pointers, and the checks of an object's keys. Internal to the loader.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -19,8 +20,23 @@ using Json = nlohmann::ordered_json;  // keeps the file's key order (variables a
 // "line L, column C"; a key repeated within one object is Error(Json) at that object's pointer.
 Json parseJsonText(const std::string& text, const std::string& file);
 
-// The whole file, or nullopt when it cannot be opened or read.
-std::optional<std::string> readTextFile(const std::filesystem::path& path);
+// The largest diagram or sweep file read (docs/reliability.md): a JSON text of this size already
+// takes about ten times as much memory once parsed.
+inline constexpr std::uint64_t kMaxTextFileBytes = std::uint64_t{64} << 20;
+
+// The largest data file a block's file parameter may name (Table, FromFile, ...): read whole
+// into memory by the blocks.
+inline constexpr std::uint64_t kMaxDataFileBytes = std::uint64_t{1} << 30;
+
+// The whole file, or nullopt when it cannot be opened or read, is not a regular file (a device,
+// a FIFO, a folder: never read, as /dev/zero would be forever) or is larger than
+// kMaxTextFileBytes; `why`, when given, gets the reason ("is a character device, not a regular
+// file", "is 70000000 bytes, above the limit of 67108864 bytes", "cannot be opened: Permission denied").
+std::optional<std::string> readTextFile(const std::filesystem::path& path, std::string* why = nullptr);
+
+// Why `path`, named by a file parameter, may not be read as a data file, "" when it may or does not
+// exist (the block reports that): not a regular file, or larger than `max_bytes`.
+std::string whyNotDataFile(const std::filesystem::path& path, std::uint64_t max_bytes);
 
 // Line and column (both from 1) of the character at 0-based offset `index` in `text`.
 std::pair<std::size_t, std::size_t> lineColumn(const std::string& text, std::size_t index);

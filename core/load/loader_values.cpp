@@ -206,6 +206,12 @@ ParamValue evalParam(const ParamSpec& spec, const std::string& block_type, const
       const Text t = evalText(value, env, dir, where, what);
       // Empty means "no file" (an optional Path); the block decides whether that is allowed.
       out.text = t.text.empty() ? std::string() : resolvePath(t);
+      // /dev/zero or a FIFO would be read forever: only regular files (or a missing one, which
+      // the block reports) reach the block.
+      if (!out.text.empty())
+        if (const std::string why = whyNotDataFile(out.text, kMaxDataFileBytes); !why.empty())
+          throw Error(ErrorCode::ParamValue, where, what + " names '" + out.text + "', which " + why +
+                                                         "; expected a data file");
       return out;
     }
     case ParamKind::Expressions: {

@@ -1,7 +1,6 @@
 // Run output: DIR/signals.csv (header, then one row per logged step, numbers as the shortest
 // round-trip text, so equal runs give byte-identical files) and DIR/run.json (what ran, how, and
 // how it ended).
-#include <fstream>
 #include <system_error>
 
 #include <QByteArray>
@@ -9,6 +8,7 @@
 
 #include "superblock/host/engine.hpp"
 #include "superblock/host/model.hpp"
+#include "superblock/host/output_files.hpp"
 #include "superblock/host/registry.hpp"
 #include "superblock/host/signal_files.hpp"
 
@@ -47,13 +47,6 @@ nlohmann::json variableJson(const Variable& v) {
   return rows;
 }
 
-void writeFile(const std::filesystem::path& file, const std::string& text) {
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  if (out) out.write(text.data(), static_cast<std::streamsize>(text.size()));
-  out.close();
-  if (!out) throw Error(ErrorCode::Io, {file.string(), "", "", -1.0}, "cannot write " + file.string());
-}
-
 }  // namespace
 
 void writeRun(const std::filesystem::path& dir, const DiagramNode& diagram, const Model& model,
@@ -65,25 +58,23 @@ void writeRun(const std::filesystem::path& dir, const DiagramNode& diagram, cons
 void writeRun(const std::filesystem::path& dir, const DiagramNode& diagram, const Model& model,
               const RunResult& result, const Registry& registry,
               const std::vector<std::string>& command_line, SignalFormat format) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec || !std::filesystem::is_directory(dir))
-    throw Error(ErrorCode::Io, {dir.string(), "", "", -1.0},
-                "cannot create the output folder " + dir.string() +
-                    (ec ? ": " + ec.message() : std::string()));
+  output::makeOutputFolder(dir);
 
   if (format == SignalFormat::Mat) {
-    writeSignalsMat(dir / signalFileName(format), result);
+    // libmatio opens by name: it is given the new temporary file, renamed into place after.
+    output::OutputFile out(dir / signalFileName(format));
+    out.close();
+    writeSignalsMat(out.path(), result);
+    out.commit();
   } else {
     // signals.csv, written in chunks through one reused buffer: a long run's file is not held
     // in memory twice (samples and text), and no page of it is touched more than once.
-    const std::filesystem::path file = dir / "signals.csv";
-    std::ofstream out(file, std::ios::binary | std::ios::trunc);
+    output::OutputFile out(dir / "signals.csv");
     constexpr std::size_t kChunk = 1 << 18;
     std::string csv;
     csv.reserve(kChunk + 4096);
     const auto flush = [&] {
-      if (out) out.write(csv.data(), static_cast<std::streamsize>(csv.size()));
+      out.write(csv);
       csv.clear();
     };
     const std::size_t ncol = result.columns.size();
@@ -103,7 +94,7 @@ void writeRun(const std::filesystem::path& dir, const DiagramNode& diagram, cons
     }
     flush();
     out.close();
-    if (!out) throw Error(ErrorCode::Io, {file.string(), "", "", -1.0}, "cannot write " + file.string());
+    out.commit();
   }
 
   // run.json
@@ -168,7 +159,7 @@ void writeRun(const std::filesystem::path& dir, const DiagramNode& diagram, cons
   j["events"] = std::move(events);
   j["event_count"] = result.event_count;
   j["solver"]["work"] = result.solver;
-  writeFile(dir / "run.json", j.dump(2) + "\n");
+  output::writeFileReplacing(dir / "run.json", j.dump(2) + "\n");
 }
 
 }  // namespace superblock

@@ -25,10 +25,12 @@ namespace {
   throw Error(ErrorCode::Plugin, where, message);
 }
 
+// The executable's folder, empty when it cannot be known. Never the working folder: a library
+// there (someone else's checkout, a shared /tmp) would be loaded and run.
 fs::path executableDir() {
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  return ec ? fs::current_path() : exe.parent_path();
+  return ec || !exe.is_absolute() ? fs::path() : exe.parent_path();
 }
 
 // Fills `info` with what the metadata gives before checking it, so that a refused plugin's failure
@@ -150,7 +152,11 @@ std::vector<fs::path> pluginSearchPath(const std::vector<std::string>& cli_paths
       else if (warnings) warnings->push_back("SUPERBLOCK_PLUGIN_PATH entry '" + item + "' is not a folder; skipped");
     }
   }
-  out.push_back((executableDir() / SUPERBLOCK_PLUGIN_RELDIR).lexically_normal());
+  if (const fs::path exe_dir = executableDir(); !exe_dir.empty())
+    out.push_back((exe_dir / SUPERBLOCK_PLUGIN_RELDIR).lexically_normal());
+  else if (warnings)
+    warnings->push_back("the executable's own path cannot be read (/proc/self/exe), so its plugin folder is "
+                        "unknown: no default plugins are loaded (use --plugin-path or SUPERBLOCK_PLUGIN_PATH)");
   return out;
 }
 

@@ -10,34 +10,26 @@
 
 namespace superblock::sweep {
 
-void ResultsWriter::Closer::operator()(std::FILE* f) const { std::fclose(f); }
-
-ResultsWriter::ResultsWriter(const std::filesystem::path& file, const std::string& header_line,
-                             std::size_t first, bool append)
-    : file_(file), next_(first) {
-  handle_.reset(std::fopen(file.c_str(), append ? "ab" : "wb"));
-  if (!handle_)
-    throw Error(ErrorCode::Io, {file.string(), "", "", -1.0},
-                "cannot open " + file.string() + " for writing: " + std::strerror(errno));
-  if (!append &&
-      (std::fwrite(header_line.data(), 1, header_line.size(), handle_.get()) != header_line.size() ||
-       std::fflush(handle_.get()) != 0))
-    throw Error(ErrorCode::Io, {file.string(), "", "", -1.0}, "cannot write " + file.string());
+ResultsWriter::ResultsWriter(const std::filesystem::path& file, const std::string& start, std::size_t first)
+    : file_(file), next_(first), out_(file) {
+  out_.write(start);
+  out_.commit();  // in place from the header on: a killed sweep leaves what --resume reads
 }
 
 void ResultsWriter::submit(CaseOutcome outcome) {
   std::lock_guard lock(mutex_);
   pending_.emplace(outcome.index, std::move(outcome.row));
-  bool wrote = false;
+  std::string ready;
   for (auto it = pending_.begin(); it != pending_.end() && it->first == next_; it = pending_.erase(it)) {
-    if (!error_ && std::fwrite(it->second.data(), 1, it->second.size(), handle_.get()) != it->second.size())
-      error_ = Error(ErrorCode::Io, {file_.string(), "", "", -1.0},
-                     "cannot append to " + file_.string() + ": " + std::strerror(errno));
+    ready += it->second;
     ++next_;
-    wrote = true;
   }
-  if (wrote && !error_ && std::fflush(handle_.get()) != 0)
-    error_ = Error(ErrorCode::Io, {file_.string(), "", "", -1.0}, "cannot flush " + file_.string());
+  if (ready.empty() || error_) return;
+  try {
+    out_.write(ready);  // unbuffered: on disk, row by row, as the case order allows
+  } catch (const Error& e) {
+    error_ = e;
+  }
 }
 
 std::size_t ResultsWriter::written() const {
@@ -75,40 +67,52 @@ std::vector<std::string> splitCsvLine(const std::string& line) {
   return fields;
 }
 
-ResumePoint resumeResults(const std::filesystem::path& file, const Layout& layout) {
+ResumePoint resumeResults(const std::filesystem::path& file, const Layout& layout, const SweepSpec& spec) {
   ResumePoint p;
   const std::string shown = file.string();
   const std::string header = layout.headerLine();
   std::error_code ec;
   if (!std::filesystem::exists(file, ec)) return p;
-  const auto text = detail::readTextFile(file);
-  if (!text) throw Error(ErrorCode::Io, {shown, "", "", -1.0}, "cannot read " + shown + " to resume");
-  if (text->size() < header.size() && header.compare(0, text->size(), *text) == 0) {
-    std::filesystem::resize_file(file, 0);  // killed while writing the header
-    return p;
-  }
-  if (text->compare(0, header.size(), header) != 0)
+  std::string why;
+  const auto text = detail::readTextFile(file, &why);
+  if (!text) throw Error(ErrorCode::Io, {shown, "", "", -1.0}, "cannot read " + shown + " to resume: " + why);
+  if (text->size() < header.size() && header.compare(0, text->size(), *text) == 0)
+    return p;  // killed while writing the header
+  const auto fail = [&](std::size_t line_no, const std::string& what) {
     throw Error(ErrorCode::Io, {shown, "", "", -1.0},
-                shown + " line 1: its header is not this sweep's; expected " +
-                    header.substr(0, header.size() - 1) + " (move the folder away, or run without --resume)");
+                shown + " line " + std::to_string(line_no) + ": " + what +
+                    " (move the folder away, or run without --resume)");
+  };
+  if (text->compare(0, header.size(), header) != 0)
+    fail(1, "its header is not this sweep's; expected " + header.substr(0, header.size() - 1));
   p.header = true;
   const std::size_t nfields = layout.header().size();
+  const std::size_t cases = caseCount(spec);
   const std::size_t status_col = 1 + layout.variables.size() + 1;
   std::size_t pos = header.size();
   for (std::size_t line_no = 2;; ++line_no) {
     const std::size_t nl = text->find('\n', pos);
-    if (nl == std::string::npos) break;  // a truncated last line is dropped below
+    if (nl == std::string::npos) break;  // a truncated last line is left out
+    if (p.done >= cases)
+      fail(line_no, "more rows than the sweep's " + std::to_string(cases) + " cases");
     const auto fields = splitCsvLine(text->substr(pos, nl - pos));
     if (fields.size() != nfields || fields[0] != std::to_string(p.done))
-      throw Error(ErrorCode::Io, {shown, "", "", -1.0},
-                  shown + " line " + std::to_string(line_no) + ": expected the row of case " +
-                      std::to_string(p.done) + " with " + std::to_string(nfields) + " fields, got " +
-                      std::to_string(fields.size()) + " fields starting '" + fields[0] + "'");
-    if (fields[status_col] != "complete") ++p.failures;
+      fail(line_no, "expected the row of case " + std::to_string(p.done) + " with " + std::to_string(nfields) +
+                        " fields, got " + std::to_string(fields.size()) + " fields");
+    // A row is kept only when it is this case's: its variables and seed as the sweep gives them.
+    const auto expected = splitCsvLine(caseRowStart(caseAt(spec, p.done), layout));
+    for (std::size_t i = 1; i < expected.size(); ++i)
+      if (fields[i] != expected[i])
+        fail(line_no, "column '" + layout.header()[i] + "' of case " + std::to_string(p.done) + " is not " +
+                          expected[i] + " as the sweep gives it");
+    const std::string& status = fields[status_col];
+    if (status != "complete" && status != "incomplete" && status != "error")
+      fail(line_no, "the status of case " + std::to_string(p.done) + " is not complete, incomplete or error");
+    if (status != "complete") ++p.failures;
     ++p.done;
     pos = nl + 1;
   }
-  if (pos < text->size()) std::filesystem::resize_file(file, pos);
+  p.kept = text->substr(0, pos);
   return p;
 }
 

@@ -68,6 +68,16 @@ std::vector<std::string> columnsOf(const std::string& name, const std::vector<st
 
 }  // namespace
 
+std::string caseRowStart(const Case& c, const Layout& layout) {
+  std::string row = std::to_string(c.index);
+  for (const auto& [name, v] : c.variables) {
+    row += ',';
+    appendValue(row, v);
+  }
+  row += ',' + std::to_string(c.seed ? *c.seed : layout.diagram_seed);
+  return row;
+}
+
 std::vector<std::string> Layout::header() const {
   std::vector<std::string> h = {"case"};
   h.insert(h.end(), variables.begin(), variables.end());
@@ -261,12 +271,8 @@ CaseOutcome runCase(const SweepSpec& spec, const Layout& layout, const Registry&
     blanks();
   }
 
-  std::string row = std::to_string(k);
-  for (const auto& [name, v] : c.variables) {
-    row += ',';
-    appendValue(row, v);
-  }
-  row += ',' + std::to_string(c.seed ? *c.seed : layout.diagram_seed) + ',' + status + ',';
+  std::string row = caseRowStart(c, layout);
+  row += ',' + status + ',';
   appendField(row, oneLine(error));
   row += values;
   row += '\n';

@@ -111,8 +111,9 @@ std::string variableName(const Reader& r, const std::string& name, const std::st
 SweepSpec loadSweep(const std::filesystem::path& file) {
   const std::string shown = file.string();
   const Reader r(shown);
-  const auto text = detail::readTextFile(file);
-  if (!text) r.fail(ErrorCode::Io, "", "cannot read the sweep file " + shown);
+  std::string why;
+  const auto text = detail::readTextFile(file, &why);
+  if (!text) r.fail(ErrorCode::Io, "", "cannot read the sweep file " + shown + ": it " + why);
   const Json doc = detail::parseJsonText(*text, shown);
 
   SweepSpec spec;

@@ -119,7 +119,12 @@ FlightData readFlightData(const std::string& file, const std::string& block_path
   try {
     doc = Json::parse(ss.str());
   } catch (const Json::parse_error& e) {
-    r.fail("", "'" + file + "' is not valid JSON: " + e.what(), ErrorCode::Json);
+    std::string what = e.what();  // its "; last read: '...'" would quote the file
+    if (const auto last = what.find("; last read: '"); last != std::string::npos) {
+      const auto end = what.find("'; ", last + 14);  // "; expected ..." may follow
+      what.erase(last, end == std::string::npos ? std::string::npos : end + 1 - last);
+    }
+    r.fail("", "'" + file + "' is not valid JSON: " + what, ErrorCode::Json);
   }
   const Json& format = r.member(doc, "", "format");
   if (!format.is_string() || format.get<std::string>() != kFormat)

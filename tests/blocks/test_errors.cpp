@@ -90,7 +90,7 @@ TEST(Errors, MalformedCsvRowsNameTheFileAndTheLine) {
     for (const auto& f : fragments) EXPECT_NE(e.message().find(f), std::string::npos) << "missing '" << f << "' in: " << e.what();
   };
   csvError("time,a,b\n0,1,2\n1,1,2\n# note\n\n2,3\n3,1,2\n", {"line 6: expected 3 numbers, found 2"});
-  csvError("0,1\n1,x\n", {"line 2: field 2 'x' is not a number"});
+  csvError("0,1\n1,x\n", {"line 2: field 2 is not a number"});
   csvError("t,v\n0,1\n2,1\n1,1\n", {"line 4: time 1 is not greater than the previous time 2"});
   csvError("t,v\n", {"no data rows"});
   csvError("0\n1\n", {"at least 2 columns"});

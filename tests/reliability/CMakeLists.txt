@@ -24,3 +24,9 @@ superblock_add_test(test_numerical_health
   SOURCES test_estimator_health.cpp test_condition_bound.cpp
   LIBS superblock_adaptive_kernels
   PROPERTIES LABELS "slow_under_asan")
+
+# Issue 23's shared-machine holes (outputs through planted links, folders of others, plugins from
+# the working folder, files that are not files, DOT escaping, --resume of forged rows).
+superblock_add_test(test_shared_machine SOURCES test_shared_machine.cpp ${_cli_helpers}
+  PLUGINS superblock superblock_std)
+target_include_directories(test_shared_machine PRIVATE "${PROJECT_SOURCE_DIR}/tests/cli")

@@ -1,6 +1,7 @@
 // The invalid-input corpus (tests/data/invalid/): every case goes through the CLI and must exit with
 // the recorded code (2: invalid input) and a message that names the file, the JSON pointer or block
-// path, and what was expected (the .expect file's "contains", checked verbatim).
+// path, and what was expected (the .expect file's "contains", checked verbatim), and quotes none of
+// the .expect file's "absent" (file content beyond what locates the error).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -98,6 +99,9 @@ TEST(InvalidCorpus, EveryCaseFailsWithAPreciseMessage) {
     for (const std::string& c : contains)
       EXPECT_NE(out.output.find(substitute(c, file)), std::string::npos)
           << "missing '" << c << "' in:\n" << out.output;
+    // "absent": text of the input that the message must not quote (docs/reliability.md).
+    for (const std::string& a : expect.value("absent", std::vector<std::string>{}))
+      EXPECT_EQ(out.output.find(a), std::string::npos) << "'" << a << "' quoted in:\n" << out.output;
   }
 }
 

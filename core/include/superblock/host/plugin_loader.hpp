@@ -10,7 +10,8 @@
 namespace superblock {
 
 // The plugin search path: the given --plugin-path entries, then SUPERBLOCK_PLUGIN_PATH
-// (colon-separated), then the build or installed plugin folder next to the executable. A
+// (colon-separated), then the build or installed plugin folder next to the executable (left out,
+// with a line in `warnings`, when the executable's path cannot be read: never the working folder). A
 // --plugin-path entry that is not a folder is Error(Usage); a SUPERBLOCK_PLUGIN_PATH entry that is
 // not one is left out, with a line in `warnings` when given.
 std::vector<std::filesystem::path> pluginSearchPath(const std::vector<std::string>& cli_paths,

@@ -22,6 +22,7 @@
 #include <nlohmann/json.hpp>
 
 #include "superblock/sdk/error.hpp"
+#include "superblock/host/output_files.hpp"
 #include "superblock/host/signal_files.hpp"
 
 namespace superblock {
@@ -128,16 +129,20 @@ struct CaseOutcome {
 CaseOutcome runCase(const SweepSpec& spec, const Layout& layout, const Registry& registry,
                     std::size_t k, const std::filesystem::path& out, SignalFormat format);
 
+// The first fields of case k's results.csv row, as runCase() writes them: "k,<variables>,<seed>"
+// (no trailing comma, no newline). --resume checks each kept row against it.
+std::string caseRowStart(const Case& c, const Layout& layout);
+
 // The case folder name: k zero-padded to the width of the largest index.
 std::string caseFolder(std::size_t k, std::size_t count);
 
 // results.csv written in case order: rows submitted in any order are held back until every
-// earlier case is written, then appended and flushed at once. Thread-safe.
+// earlier case is written, then appended at once. Thread-safe.
 class ResultsWriter {
  public:
-  // Creates the file with the header, or (resume) appends after the `first` rows already in it.
-  ResultsWriter(const std::filesystem::path& file, const std::string& header_line,
-                std::size_t first, bool append);
+  // Writes a new file (output_files.hpp) holding `start` (the header line, or on --resume the
+  // header and the `first` rows kept) and puts it in place, then appends the rows from `first` on.
+  ResultsWriter(const std::filesystem::path& file, const std::string& start, std::size_t first);
   void submit(CaseOutcome outcome);
   std::size_t written() const;
   // Throws Error(Io) when a write failed.
@@ -149,21 +154,21 @@ class ResultsWriter {
   std::size_t next_;
   std::map<std::size_t, std::string> pending_;
   std::optional<Error> error_;
-  struct Closer {
-    void operator()(std::FILE* f) const;
-  };
-  std::unique_ptr<std::FILE, Closer> handle_;
+  output::OutputFile out_;
 };
 
 // What an existing results.csv already holds: the number of complete rows (cases 0..done-1) and
-// how many of them failed. A truncated last line (no newline) is cut off the file. A header that
-// differs from this sweep's, or a row out of sequence, is Error naming the file and line.
+// how many of them failed. A truncated last line (no newline) is left out of `kept`. Error naming
+// the file and line: a header that differs from this sweep's, a row out of sequence or with
+// another field count, a row whose variables or seed are not its case's (caseRowStart), a status
+// that is not complete/incomplete/error, more rows than the sweep has cases.
 struct ResumePoint {
   std::size_t done = 0;
   std::size_t failures = 0;
   bool header = false;  // false: the file is missing, empty or holds part of the header only
+  std::string kept;     // with header: the header line and the `done` rows, to start the new file
 };
-ResumePoint resumeResults(const std::filesystem::path& file, const Layout& layout);
+ResumePoint resumeResults(const std::filesystem::path& file, const Layout& layout, const SweepSpec& spec);
 
 // The sweep's manifest.json.
 nlohmann::json manifest(const SweepSpec& spec, const Layout& layout, const Registry& registry,
