@@ -3,7 +3,6 @@
 #include <filesystem>
 #include <iostream>
 
-#include <QCoreApplication>
 #include <QProcess>
 
 #include "cli_common.hpp"
@@ -19,9 +18,14 @@ namespace fs = std::filesystem;
 // SUPERBLOCK_REPORT_SCRIPT, else the installed share/superblock/report.py, else the source tree's.
 fs::path reportScript() {
   if (const char* env = std::getenv("SUPERBLOCK_REPORT_SCRIPT")) return env;
-  const fs::path exe_dir = QCoreApplication::applicationDirPath().toStdString();
-  const fs::path installed = exe_dir / ".." / "share" / "superblock" / "report.py";
-  if (fs::is_regular_file(installed)) return installed.lexically_normal();
+  // The executable's own folder, never one guessed from the working folder (Qt's fallback when
+  // /proc/self/exe cannot be read): a script there would be run.
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec && exe.is_absolute()) {
+    const fs::path installed = exe.parent_path() / ".." / "share" / "superblock" / "report.py";
+    if (fs::is_regular_file(installed)) return installed.lexically_normal();
+  }
   return SUPERBLOCK_SOURCE_REPORT_SCRIPT;
 }
 

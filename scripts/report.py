@@ -14,12 +14,37 @@ import json
 import math
 import os
 import re
+import stat
 import sys
+import tempfile
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+
+def output_folder(out):
+    """DIR/report, made 0755, or refused when it is a link, another user's, or writable by others
+    (docs/reliability.md, "Trust model")."""
+    os.makedirs(out, mode=0o755, exist_ok=True)
+    st = os.lstat(out)
+    if stat.S_ISLNK(st.st_mode) or not stat.S_ISDIR(st.st_mode) or st.st_uid != os.geteuid() or st.st_mode & 0o022:
+        sys.exit(f"report.py: the output folder {out} is not a folder of this user that no one else can write "
+                 f"(owner uid {st.st_uid}, mode {stat.S_IMODE(st.st_mode):04o})")
+
+
+def save(fig, path, dpi):
+    """A new file (O_EXCL, O_NOFOLLOW) renamed over `path`: a planted link is replaced, never followed."""
+    fd, tmp = tempfile.mkstemp(dir=os.path.dirname(path), prefix="." + os.path.basename(path) + ".", suffix=".tmp")
+    try:
+        os.fchmod(fd, 0o644)
+        with os.fdopen(fd, "wb") as f:
+            fig.savefig(f, dpi=dpi, format="png")
+        os.replace(tmp, path)
+    except BaseException:
+        os.unlink(tmp)
+        raise
 
 
 def safe(name):
@@ -76,7 +101,7 @@ def run_report(folder, out):
         fig.suptitle(f"{title}: {group}" + ("" if run.get("status") == "complete" else " (INCOMPLETE)"))
         fig.tight_layout()
         path = os.path.join(out, safe(group) + ".png")
-        fig.savefig(path, dpi=90)
+        save(fig, path, 90)
         plt.close(fig)
         written.append(path)
     return written
@@ -128,7 +153,7 @@ def sweep_report(folder, out):
         fig.suptitle(f"{name}: {len(data)} cases, {ok.count(False)} failed; against {var}")
         fig.tight_layout()
         path = os.path.join(out, safe(var) + ".png")
-        fig.savefig(path, dpi=80)
+        save(fig, path, 80)
         plt.close(fig)
         written.append(path)
     return written
@@ -139,7 +164,7 @@ def main():
         sys.exit("usage: report.py DIR")
     folder = sys.argv[1]
     out = os.path.join(folder, "report")
-    os.makedirs(out, exist_ok=True)
+    output_folder(out)
     if os.path.exists(os.path.join(folder, "results.csv")):
         written = sweep_report(folder, out)
     elif os.path.exists(os.path.join(folder, "run.json")):

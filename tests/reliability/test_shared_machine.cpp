@@ -17,15 +17,18 @@
 #include <unistd.h>
 
 #include "cli_helpers.hpp"
+#include "superblock/host/output_files.hpp"
+#include "superblock/sdk/error.hpp"
 
 namespace fs = std::filesystem;
 using sbtest::Outcome;
 using sbtest::scratchDir;
-using sbtest::superblock;
 
 namespace {
 
 constexpr uid_t kNobody = 65534;
+
+Outcome sb(const std::string& args) { return sbtest::superblock(args); }
 
 std::string readFile(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -64,6 +67,43 @@ std::string leftovers(const fs::path& dir) {
 
 // ------------------------------------------------------------------ 1: outputs
 
+TEST(SharedMachine, AnOutputFileReplacesItsTargetOnlyOnCommit) {
+  using superblock::output::OutputFile;
+  const fs::path dir = scratchDir("shared_output_file");
+  write(dir / "victim", "keep\n");
+  fs::create_symlink(dir / "victim", dir / "out.txt");
+  {
+    OutputFile out(dir / "out.txt");
+    out.write("half");
+    EXPECT_EQ(out.path().parent_path(), dir);
+    EXPECT_EQ(out.path().extension(), ".tmp");
+  }  // destroyed before commit(): the target as it was, no temporary file left
+  EXPECT_TRUE(isLink(dir / "out.txt"));
+  EXPECT_EQ(leftovers(dir), "");
+  {
+    OutputFile out(dir / "out.txt");
+    out.write("first ");
+    out.commit();
+    out.write("second\n");  // after commit() the file in place grows (results.csv)
+  }
+  EXPECT_FALSE(isLink(dir / "out.txt"));
+  EXPECT_EQ(readFile(dir / "out.txt"), "first second\n");
+  EXPECT_EQ(readFile(dir / "victim"), "keep\n");
+  // A file rewritten in place keeps its mode.
+  fs::permissions(dir / "out.txt", fs::perms::owner_read | fs::perms::owner_write);
+  superblock::output::writeFileReplacing(dir / "out.txt", "again\n");
+  EXPECT_EQ(readFile(dir / "out.txt"), "again\n");
+  EXPECT_EQ(fs::status(dir / "out.txt").permissions() & fs::perms::all, fs::perms::owner_read | fs::perms::owner_write);
+  // A folder that cannot be written: Error(Io) naming the target.
+  try {
+    OutputFile out(dir / "no_such_folder" / "x.txt");
+    ADD_FAILURE() << "no error";
+  } catch (const superblock::Error& e) {
+    EXPECT_EQ(e.code(), superblock::ErrorCode::Io);
+    EXPECT_NE(e.message().find("no_such_folder/x.txt"), std::string::npos) << e.message();
+  }
+}
+
 TEST(SharedMachine, RunReplacesPlantedLinksInsteadOfWritingThroughThem) {
   const fs::path dir = scratchDir("shared_run_links");
   write(dir / "d.json", kDiagram);
@@ -72,7 +112,7 @@ TEST(SharedMachine, RunReplacesPlantedLinksInsteadOfWritingThroughThem) {
   fs::create_directories(dir / "out");
   fs::create_symlink(dir / "victim_a", dir / "out" / "signals.csv");
   fs::create_symlink(dir / "victim_b", dir / "out" / "run.json");
-  const Outcome o = superblock("run " + (dir / "d.json").string() + " --out " + (dir / "out").string());
+  const Outcome o = sb("run " + (dir / "d.json").string() + " --out " + (dir / "out").string());
   ASSERT_EQ(o.exit_code, 0) << o.output;
   EXPECT_EQ(readFile(dir / "victim_a"), "keep a\n");
   EXPECT_EQ(readFile(dir / "victim_b"), "keep b\n");
@@ -87,7 +127,7 @@ TEST(SharedMachine, RunReplacesPlantedLinksInsteadOfWritingThroughThem) {
 
   // The MAT file goes the same way (libmatio opens the new temporary file by name).
   fs::create_symlink(dir / "victim_a", dir / "out" / "signals.mat");
-  const Outcome m = superblock("run " + (dir / "d.json").string() + " --format mat --out " + (dir / "out").string());
+  const Outcome m = sb("run " + (dir / "d.json").string() + " --format mat --out " + (dir / "out").string());
   ASSERT_EQ(m.exit_code, 0) << m.output;
   EXPECT_EQ(readFile(dir / "victim_a"), "keep a\n");
   EXPECT_FALSE(isLink(dir / "out" / "signals.mat"));
@@ -101,7 +141,7 @@ TEST(SharedMachine, SweepReplacesPlantedLinks) {
   fs::create_directories(dir / "out");
   fs::create_symlink(dir / "victim", dir / "out" / "results.csv");
   fs::create_symlink(dir / "victim", dir / "out" / "manifest.json");
-  const Outcome o = superblock("sweep " + sweepFile("grid_only.json") + " --quiet --out " + (dir / "out").string());
+  const Outcome o = sb("sweep " + sweepFile("grid_only.json") + " --quiet --out " + (dir / "out").string());
   ASSERT_EQ(o.exit_code, 0) << o.output;
   EXPECT_EQ(readFile(dir / "victim"), "keep\n");
   EXPECT_FALSE(isLink(dir / "out" / "results.csv"));
@@ -118,15 +158,15 @@ TEST(SharedMachine, DrawSchemaAndFmtReplacePlantedLinks) {
   write(dir / "victim", "keep\n");
   fs::create_symlink(dir / "victim", dir / "drawn.dot");
   fs::create_symlink(dir / "victim", dir / "schema.json");
-  ASSERT_EQ(superblock("draw " + (dir / "d.json").string() + " --out " + (dir / "drawn.dot").string()).exit_code, 0);
-  ASSERT_EQ(superblock("schema --out " + (dir / "schema.json").string()).exit_code, 0);
+  ASSERT_EQ(sb("draw " + (dir / "d.json").string() + " --out " + (dir / "drawn.dot").string()).exit_code, 0);
+  ASSERT_EQ(sb("schema --out " + (dir / "schema.json").string()).exit_code, 0);
   EXPECT_EQ(readFile(dir / "victim"), "keep\n");
   EXPECT_EQ(readFile(dir / "drawn.dot").substr(0, 7), "digraph");
   EXPECT_TRUE(sbtest::readJson(dir / "schema.json").is_object());
   // fmt --in-place of a linked diagram: the link becomes the formatted file, its target stays.
   write(dir / "victim.json", kDiagram);
   fs::create_symlink(dir / "victim.json", dir / "linked.json");
-  const Outcome f = superblock("fmt --in-place " + (dir / "linked.json").string());
+  const Outcome f = sb("fmt --in-place " + (dir / "linked.json").string());
   ASSERT_EQ(f.exit_code, 0) << f.output;
   EXPECT_EQ(readFile(dir / "victim.json"), kDiagram);
   EXPECT_FALSE(isLink(dir / "linked.json"));
@@ -140,7 +180,7 @@ TEST(SharedMachine, AnOutputFolderOthersCanWriteIsRefused) {
   fs::create_directories(dir / "open");
   fs::permissions(dir / "open", fs::perms::all);
   for (const std::string command : {"run " + (dir / "d.json").string(), "sweep " + sweepFile("grid_only.json") + " --quiet"}) {
-    const Outcome o = superblock(command + " --out " + (dir / "open").string());
+    const Outcome o = sb(command + " --out " + (dir / "open").string());
     EXPECT_EQ(o.exit_code, 2) << o.output;
     EXPECT_NE(o.output.find((dir / "open").string()), std::string::npos) << o.output;
     EXPECT_NE(o.output.find("can be written by its group or others (mode 0777)"), std::string::npos) << o.output;
@@ -155,7 +195,7 @@ TEST(SharedMachine, AnOutputFolderOfAnotherUserIsRefused) {
   fs::create_directories(dir / "theirs");
   ASSERT_EQ(::chown((dir / "theirs").c_str(), kNobody, kNobody), 0);
   for (const std::string command : {"run " + (dir / "d.json").string(), "sweep " + sweepFile("grid_only.json") + " --quiet"}) {
-    const Outcome o = superblock(command + " --out " + (dir / "theirs").string());
+    const Outcome o = sb(command + " --out " + (dir / "theirs").string());
     EXPECT_EQ(o.exit_code, 2) << o.output;
     EXPECT_NE(o.output.find("is owned by uid 65534, not by this user (uid 0)"), std::string::npos) << o.output;
   }
@@ -164,13 +204,13 @@ TEST(SharedMachine, AnOutputFolderOfAnotherUserIsRefused) {
   fs::create_directories(dir / "mine");
   fs::create_symlink(dir / "mine", dir / "link");
   ASSERT_EQ(::lchown((dir / "link").c_str(), kNobody, kNobody), 0);
-  const Outcome l = superblock("run " + (dir / "d.json").string() + " --out " + (dir / "link").string());
+  const Outcome l = sb("run " + (dir / "d.json").string() + " --out " + (dir / "link").string());
   EXPECT_EQ(l.exit_code, 2) << l.output;
   EXPECT_NE(l.output.find("is a symbolic link owned by uid 65534"), std::string::npos) << l.output;
   EXPECT_TRUE(fs::is_empty(dir / "mine"));
   // This user's own link is followed.
   fs::create_symlink(dir / "mine", dir / "own_link");
-  const Outcome ok = superblock("run " + (dir / "d.json").string() + " --out " + (dir / "own_link").string());
+  const Outcome ok = sb("run " + (dir / "d.json").string() + " --out " + (dir / "own_link").string());
   EXPECT_EQ(ok.exit_code, 0) << ok.output;
   EXPECT_TRUE(fs::exists(dir / "mine" / "signals.csv"));
 }
@@ -245,10 +285,10 @@ TEST(SharedMachine, FilesAboveTheSizeLimitsAreRefusedUnread) {
     fs::resize_file(dir / name, size);
   }
   write(dir / "table.json", tableDiagram(dir / "big.csv"));
-  const Outcome t = superblock("check " + (dir / "table.json").string());
+  const Outcome t = sb("check " + (dir / "table.json").string());
   EXPECT_EQ(t.exit_code, 2) << t.output;
   EXPECT_NE(t.output.find("is 1073741825 bytes, above the limit of 1073741824 bytes"), std::string::npos) << t.output;
-  const Outcome d = superblock("check " + (dir / "big.json").string());
+  const Outcome d = sb("check " + (dir / "big.json").string());
   EXPECT_EQ(d.exit_code, 2) << d.output;
   EXPECT_NE(d.output.find("is 67108865 bytes, above the limit of 67108864 bytes"), std::string::npos) << d.output;
 }
@@ -257,14 +297,14 @@ TEST(SharedMachine, ATableErrorQuotesNoLineOfTheFile) {
   const fs::path dir = scratchDir("shared_quote");
   write(dir / "secret.txt", "user:x:1000:1000::/home/user:/bin/sh\nroot:SECRET-HASH-VALUE:0:0\n");
   write(dir / "table.json", tableDiagram(dir / "secret.txt"));
-  const Outcome o = superblock("check " + (dir / "table.json").string());
+  const Outcome o = sb("check " + (dir / "table.json").string());
   EXPECT_EQ(o.exit_code, 2) << o.output;
   EXPECT_NE(o.output.find("secret.txt': line 2: field 1 is not a number"), std::string::npos) << o.output;
   EXPECT_EQ(o.output.find("SECRET"), std::string::npos) << o.output;
   // A sub-diagram that is not JSON: located by line and column, its text not quoted.
   write(dir / "sub.json", R"({"format": "superblock/1", "simulation": {"t_final": 1, "step": 0.5},
     "blocks": [{"id": "s", "type": "SuperBlock", "diagram": "secret.txt"}], "connections": []})");
-  const Outcome s = superblock("check " + (dir / "sub.json").string());
+  const Outcome s = sb("check " + (dir / "sub.json").string());
   EXPECT_EQ(s.exit_code, 2) << s.output;
   EXPECT_NE(s.output.find("line 1, column 1"), std::string::npos) << s.output;
   EXPECT_EQ(s.output.find("user:"), std::string::npos) << s.output;
@@ -282,7 +322,7 @@ TEST(SharedMachine, DotLabelsAreEscapedCompletely) {
                   {"id": "node", "type": "Inport"}, {"id": "edge", "type": "Outport"}],
                   "connections": [["node.y", "edge.u"]]}}],
     "connections": [["node.y", "s.node"], ["s.edge", "Graph.u"]]})");
-  const Outcome o = superblock("draw " + (dir / "d.json").string() + " --out " + (dir / "d.dot").string());
+  const Outcome o = sb("draw " + (dir / "d.json").string() + " --out " + (dir / "d.dot").string());
   ASSERT_EQ(o.exit_code, 0) << o.output;
   const std::string dot = readFile(dir / "d.dot");
   EXPECT_NE(dot.find(R"(label="x\"y\\")"), std::string::npos) << dot;
@@ -305,14 +345,14 @@ struct Resumed {
 
 Resumed finishedSweep(const std::string& name) {
   Resumed r{scratchDir(name), ""};
-  const Outcome o = superblock("sweep " + sweepFile("grid_only.json") + " --quiet --out " + r.dir.string());
+  const Outcome o = sb("sweep " + sweepFile("grid_only.json") + " --quiet --out " + r.dir.string());
   EXPECT_EQ(o.exit_code, 0) << o.output;
   r.results = readFile(r.dir / "results.csv");
   return r;
 }
 
 Outcome resume(const Resumed& r) {
-  return superblock("sweep " + sweepFile("grid_only.json") + " --quiet --resume --out " + r.dir.string());
+  return sb("sweep " + sweepFile("grid_only.json") + " --quiet --resume --out " + r.dir.string());
 }
 
 TEST(SharedMachine, ResumeRefusesForgedRows) {
