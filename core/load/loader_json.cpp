@@ -222,7 +222,7 @@ std::string whyNotReadable(const struct stat& st, std::uint64_t max_bytes) {
 
 }  // namespace
 
-std::optional<std::string> readTextFile(const std::filesystem::path& path, std::string* why) {
+std::optional<std::string> readTextFile(const std::filesystem::path& path, std::string* why, std::uint64_t max_bytes) {
   const auto failed = [&](const std::string& reason) -> std::optional<std::string> {
     if (why) *why = reason;
     return std::nullopt;
@@ -236,14 +236,14 @@ std::optional<std::string> readTextFile(const std::filesystem::path& path, std::
   } closer{fd};
   struct stat st {};
   if (::fstat(fd, &st) != 0) return failed(std::string("cannot be examined: ") + std::strerror(errno));
-  if (std::string reason = whyNotReadable(st, kMaxTextFileBytes); !reason.empty()) return failed(reason);
+  if (std::string reason = whyNotReadable(st, max_bytes); !reason.empty()) return failed(reason);
   std::string text(static_cast<std::size_t>(st.st_size), '\0');
   std::size_t have = 0;
   for (;;) {  // to the end of the file, which may have grown since fstat, up to the limit
-    if (have > kMaxTextFileBytes)
-      return failed("grew above the limit of " + std::to_string(kMaxTextFileBytes) + " bytes while read");
+    if (have > max_bytes)
+      return failed("grew above the limit of " + std::to_string(max_bytes) + " bytes while read");
     if (have == text.size())
-      text.resize(std::min<std::size_t>(std::max<std::size_t>(2 * text.size(), 4096), kMaxTextFileBytes + 1));
+      text.resize(std::min<std::size_t>(std::max<std::size_t>(2 * text.size(), 4096), max_bytes + 1));
     const ssize_t n = ::read(fd, text.data() + have, text.size() - have);
     if (n < 0 && errno == EINTR) continue;
     if (n < 0) return failed(std::string("cannot be read: ") + std::strerror(errno));

@@ -30,9 +30,10 @@ inline constexpr std::uint64_t kMaxDataFileBytes = std::uint64_t{1} << 30;
 
 // The whole file, or nullopt when it cannot be opened or read, is not a regular file (a device,
 // a FIFO, a folder: never read, as /dev/zero would be forever) or is larger than
-// kMaxTextFileBytes; `why`, when given, gets the reason ("is a character device, not a regular
+// `max_bytes` (kMaxTextFileBytes unless said); `why`, when given, gets the reason ("is a character device, not a regular
 // file", "is 70000000 bytes, above the limit of 67108864 bytes", "cannot be opened: Permission denied").
-std::optional<std::string> readTextFile(const std::filesystem::path& path, std::string* why = nullptr);
+std::optional<std::string> readTextFile(const std::filesystem::path& path, std::string* why = nullptr,
+                                        std::uint64_t max_bytes = kMaxTextFileBytes);
 
 // Why `path`, named by a file parameter, may not be read as a data file, "" when it may or does not
 // exist (the block reports that): not a regular file, or larger than `max_bytes`.

@@ -74,7 +74,8 @@ ResumePoint resumeResults(const std::filesystem::path& file, const Layout& layou
   std::error_code ec;
   if (!std::filesystem::exists(file, ec)) return p;
   std::string why;
-  const auto text = detail::readTextFile(file, &why);
+  // This sweep's own output, checked row by row: a data file's limit, not a diagram's.
+  auto text = detail::readTextFile(file, &why, detail::kMaxDataFileBytes);
   if (!text) throw Error(ErrorCode::Io, {shown, "", "", -1.0}, "cannot read " + shown + " to resume: " + why);
   if (text->size() < header.size() && header.compare(0, text->size(), *text) == 0)
     return p;  // killed while writing the header
@@ -112,7 +113,8 @@ ResumePoint resumeResults(const std::filesystem::path& file, const Layout& layou
     ++p.done;
     pos = nl + 1;
   }
-  p.kept = text->substr(0, pos);
+  text->resize(pos);
+  p.kept = std::move(*text);
   return p;
 }
 
