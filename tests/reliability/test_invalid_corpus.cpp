@@ -1,6 +1,7 @@
 // The invalid-input corpus (tests/data/invalid/): every case goes through the CLI and must exit with
 // the recorded code (2: invalid input) and a message that names the file, the JSON pointer or block
-// path, and what was expected (the .expect file's "contains", checked verbatim).
+// path, and what was expected (the .expect file's "contains", checked verbatim), and quotes none of
+// the .expect file's "absent" (file content beyond what locates the error).
 // Cases made at build time (the bad FMUs, tests/fmi/fmus/bad_fmus.cpp) have their .expect here and
 // their files in the build tree (SUPERBLOCK_GENERATED_INVALID_DIR); an .expect may name its case
 // file ("case": path relative to the corpus folder) and what it needs ("requires": "FMU" for the FMU
@@ -115,6 +116,9 @@ void checkCase(const fs::path& expect_path, const nlohmann::json& expect) {
   for (const std::string& c : contains)
     EXPECT_NE(out.output.find(substitute(c, file)), std::string::npos)
         << "missing '" << c << "' in:\n" << out.output;
+  // "absent": text of the input that the message must not quote (docs/reliability.md).
+  for (const std::string& a : expect.value("absent", std::vector<std::string>{}))
+    EXPECT_EQ(out.output.find(a), std::string::npos) << "'" << a << "' quoted in:\n" << out.output;
 }
 
 bool available(const std::string& requirement) {
