@@ -14,6 +14,7 @@
 #include "superblock/host/registry.hpp"
 #include "superblock/host/sweep.hpp"
 #include "sweep_mpi.hpp"
+#include "sweep_isolate.hpp"
 #include "sweep_progress.hpp"
 #include "sweep_queues.hpp"
 
@@ -50,6 +51,28 @@ unsigned threadOption(const QCommandLineParser& parser, bool mpi) {
   return static_cast<unsigned>(n);
 }
 
+// --case-timeout: seconds > 0, at most a week (a bound that a steady_clock deadline holds).
+std::optional<double> caseTimeout(const QCommandLineParser& parser) {
+  if (!parser.isSet("case-timeout")) return std::nullopt;
+  bool ok = false;
+  const double s = parser.value("case-timeout").toDouble(&ok);
+  if (!ok || !(s > 0.0) || s > 604800.0)
+    throw Error(ErrorCode::Usage, {}, "--case-timeout expects a number of seconds > 0 and <= 604800 (a week), got '" +
+                                          parser.value("case-timeout").toStdString() + "'");
+  return s;
+}
+
+// What a child of --isolate is started with besides the sweep file: the options that shape a
+// case, as the user wrote them (so that they parse to the same values).
+std::vector<std::string> childArguments(const QCommandLineParser& parser, const fs::path& out) {
+  std::vector<std::string> a = {"--out", out.string()};
+  for (const char* name : {"format", "solver", "step", "rtol", "atol"})
+    if (parser.isSet(name)) a.insert(a.end(), {std::string("--") + name, parser.value(name).toStdString()});
+  if (parser.isSet("accelerate")) a.push_back("--accelerate");
+  for (const QString& p : parser.values("plugin-path")) a.insert(a.end(), {"--plugin-path", p.toStdString()});
+  return a;
+}
+
 }  // namespace
 
 int sweepCommand(const QStringList& args) {
@@ -65,6 +88,15 @@ int sweepCommand(const QStringList& args) {
   parser.addOption({"format", "Per-case signal files: csv (default) or mat.", "csv|mat"});
   parser.addOption({"accelerate", "Run every case in accelerator mode (see run --accelerate); one compiled "
                                   "library for all the cases of one diagram structure."});
+  parser.addOption({"isolate", "Run the probe and every case in a child process of its own (up to --threads at a "
+                               "time): a case whose block crashes or hangs is recorded as failed and the sweep goes on."});
+  parser.addOption({"case-timeout", "With --isolate (implies it): a case still running after S seconds is killed "
+                                    "and recorded as failed, \"timed out after S s\".", "S"});
+  {
+    QCommandLineOption child("isolate-child", "Internal: serve one request of an --isolate parent on fd 3.", "PPID");
+    child.setFlags(QCommandLineOption::HiddenFromHelp);
+    parser.addOption(child);
+  }
   parser.addOption({"quiet", "No progress display."});
   addPluginOptions(parser);
   addSolverOptions(parser);
@@ -89,7 +121,18 @@ int sweepCommand(const QStringList& args) {
     Registry registry;
     // On this thread: the plugins' Qt objects belong to it. Under mpirun rank 0 alone warns.
     const std::optional<mpi::Placement> placed = mpi::placementFromEnvironment();
-    loadAllPlugins(registry, parser, !placed || placed->rank == 0);
+    const bool child = parser.isSet("isolate-child");
+    loadAllPlugins(registry, parser, !child && (!placed || placed->rank == 0));
+    if (child) isolate::serveChild(spec, registry, out, format, parser.value("isolate-child").toStdString());
+    const std::optional<double> timeout = caseTimeout(parser);
+    // A time-out can stop a case only by killing its process: --case-timeout implies --isolate.
+    bool isolated = parser.isSet("isolate") || timeout;
+    if (isolated && mpi::launched())
+      throw Error(ErrorCode::Usage, {},
+                  std::string(parser.isSet("isolate") ? "--isolate" : "--case-timeout") +
+                      " is not available under mpirun (a rank does not start processes of its own); run the sweep "
+                      "without mpirun, where --isolate --threads N runs N case processes at a time");
+    const isolate::Runner isolator(spec, {childArguments(parser, out), timeout});
     const unsigned threads = threadOption(parser, mpi::launched());
     const std::size_t total = sweep::caseCount(spec);
     const fs::path results = out / "results.csv";
@@ -103,7 +146,9 @@ int sweepCommand(const QStringList& args) {
     std::unique_ptr<SweepProgress> progress;
     std::atomic<std::size_t> failures{0};
     Outbox box;  // ranks > 0: the local outcomes, sent by this thread
-    auto run = [&](std::size_t k) { return sweep::runCase(spec, layout, registry, k, out, format); };
+    auto run = [&](std::size_t k) {
+      return isolated ? isolator.runCase(layout, k) : sweep::runCase(spec, layout, registry, k, out, format);
+    };
     auto record = [&](sweep::CaseOutcome o) {
       if (o.failed) ++failures;
       const bool failed = o.failed;
@@ -114,7 +159,21 @@ int sweepCommand(const QStringList& args) {
     // Everything before the first case: the probe, and on rank 0 the output folder, the resume
     // point and the manifest. `session` is null when run before MPI_Init (no resume: first = 0).
     auto prepare = [&](mpi::Placement at, const mpi::Session* session) {
-      layout = sweep::Layout::probe(spec, registry);
+      layout = isolated ? isolator.probe() : sweep::Layout::probe(spec, registry);
+      // Blocks that allow one instance per process (an FMU's canBeInstantiatedOnlyOncePerProcess):
+      // cases side by side in one process would instantiate them twice.
+      if (!isolated && threads > 1 && !layout.once_per_process.empty()) {
+        std::string which;
+        for (const std::string& b : layout.once_per_process) which += (which.empty() ? "" : "; ") + b;
+        if (mpi::launched())
+          throw Error(ErrorCode::Usage, {spec.file.string(), "", "", -1.0},
+                      "the diagram's blocks allow one instance per process (" + which + "), so " +
+                          std::to_string(threads) + " threads cannot run its cases side by side, and under mpirun "
+                          "a rank does not start processes of its own (--isolate); run with --threads 1 (one case per rank at a time)");
+        isolated = true;
+        if (at.rank == 0)  // also with --quiet: it changes how the sweep runs
+          std::cerr << "superblock: note: " << which << ": every case runs in a process of its own (as with --isolate)\n";
+      }
       if (at.rank == 0) {
         std::error_code ec;
         fs::create_directories(out, ec);
@@ -135,8 +194,10 @@ int sweepCommand(const QStringList& args) {
         }
         std::vector<std::string> command_line;
         for (const QString& a : args) command_line.push_back(a.toStdString());
-        writeText(out / "manifest.json",
-                  sweep::manifest(spec, layout, registry, command_line, threads, at.size).dump(2) + "\n");
+        nlohmann::json m = sweep::manifest(spec, layout, registry, command_line, threads, at.size);
+        m["isolate"] = isolated;
+        m["case_timeout"] = timeout ? nlohmann::json(*timeout) : nlohmann::json(nullptr);
+        writeText(out / "manifest.json", m.dump(2) + "\n");
       }
       if (session) session->broadcast(first);
       dealer = std::make_unique<sweep::CaseDealer>(first, total, at.rank, at.size);

@@ -9,6 +9,7 @@
 #include "superblock/host/model.hpp"
 #include "superblock/host/registry.hpp"
 #include "superblock/host/sweep.hpp"
+#include "superblock/sdk/process_bound.hpp"
 
 namespace superblock::sweep {
 
@@ -64,6 +65,27 @@ std::vector<std::string> columnsOf(const std::string& name, const std::vector<st
         columns[c][name.size()] == '[')
       out.push_back(columns[c]);
   return out;
+}
+
+// The row of case c: its index, variables, seed, status, error, then `values` (each field
+// preceded by ',').
+std::string formatRow(const Case& c, const Layout& layout, const std::string& status,
+                      const std::string& error, const std::string& values) {
+  std::string row = std::to_string(c.index);
+  for (const auto& [name, v] : c.variables) {
+    row += ',';
+    appendValue(row, v);
+  }
+  row += ',' + std::to_string(c.seed ? *c.seed : layout.diagram_seed) + ',' + status + ',';
+  appendField(row, oneLine(error));
+  row += values;
+  row += '\n';
+  return row;
+}
+
+// The empty value fields of a row: one per column after "error".
+std::string blankValues(const Layout& layout) {
+  return std::string(layout.header().size() - 4 - layout.variables.size(), ',');
 }
 
 }  // namespace
@@ -124,6 +146,9 @@ Layout Layout::probe(const SweepSpec& spec, const Registry& registry) {
   options.t_final = nominal.simulation ? nominal.simulation->step : SimulationSpec{}.step;
   const DiagramNode short_run = loadDiagram(spec.diagram, registry, options);
   std::unique_ptr<Model> model = compile(short_run, registry);
+  for (const ModelBlock& mb : model->blocks())
+    if (const auto* once = dynamic_cast<const OncePerProcess*>(mb.block.get()); once && once->oncePerProcess())
+      layout.once_per_process.push_back(mb.path + ": " + once->oncePerProcessReason());
   const RunResult probe = simulate(*model);
 
   for (std::size_t i = 0; i < spec.metrics.size(); ++i) {
@@ -185,11 +210,7 @@ CaseOutcome runCase(const SweepSpec& spec, const Layout& layout, const Registry&
   const Case c = caseAt(spec, k);
   std::string status = "complete", error;
   std::string values;  // the metric and signal fields, each preceded by ','
-  auto blanks = [&] {
-    values.clear();
-    const std::size_t n = layout.header().size() - 4 - layout.variables.size();
-    for (std::size_t i = 0; i < n; ++i) values += ',';
-  };
+  auto blanks = [&] { values = blankValues(layout); };
   try {
     LoadOptions options = baseOptions(spec);
     for (const auto& [name, v] : c.variables) options.set[name] = setText(v);
@@ -261,16 +282,52 @@ CaseOutcome runCase(const SweepSpec& spec, const Layout& layout, const Registry&
     blanks();
   }
 
-  std::string row = std::to_string(k);
-  for (const auto& [name, v] : c.variables) {
-    row += ',';
-    appendValue(row, v);
+  return {k, formatRow(c, layout, status, error, values), status != "complete"};
+}
+
+CaseOutcome failedCase(const SweepSpec& spec, const Layout& layout, std::size_t k, const std::string& error) {
+  return {k, formatRow(caseAt(spec, k), layout, "error", error, blankValues(layout)), true};
+}
+
+nlohmann::json Layout::toJson() const {
+  nlohmann::json j;
+  j["variables"] = variables;
+  j["metrics"] = nlohmann::json::array();
+  for (const Metric& m : metrics)
+    j["metrics"].push_back({{"block", m.block}, {"metric", m.metric}, {"column", m.column}, {"width", m.width}});
+  auto signals = [](const std::vector<Signal>& list) {
+    nlohmann::json a = nlohmann::json::array();
+    for (const Signal& s : list) a.push_back({{"name", s.name}, {"columns", s.columns}});
+    return a;
+  };
+  j["final"] = signals(final);
+  j["max_abs"] = signals(max_abs);
+  j["diagram_hash"] = diagram_hash;
+  j["diagram_seed"] = diagram_seed;
+  j["once_per_process"] = once_per_process;
+  return j;
+}
+
+Layout Layout::fromJson(const nlohmann::json& j) {
+  try {
+    Layout l;
+    l.variables = j.at("variables").get<std::vector<std::string>>();
+    for (const auto& m : j.at("metrics"))
+      l.metrics.push_back({m.at("block").get<std::string>(), m.at("metric").get<std::string>(),
+                           m.at("column").get<std::string>(), m.at("width").get<int>()});
+    auto signals = [](const nlohmann::json& a, std::vector<Signal>& out) {
+      for (const auto& s : a)
+        out.push_back({s.at("name").get<std::string>(), s.at("columns").get<std::vector<std::string>>()});
+    };
+    signals(j.at("final"), l.final);
+    signals(j.at("max_abs"), l.max_abs);
+    l.diagram_hash = j.at("diagram_hash").get<std::string>();
+    l.diagram_seed = j.at("diagram_seed").get<std::uint64_t>();
+    l.once_per_process = j.at("once_per_process").get<std::vector<std::string>>();
+    return l;
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(ErrorCode::Internal, {}, std::string("a sweep layout that Layout::toJson did not write: ") + e.what());
   }
-  row += ',' + std::to_string(c.seed ? *c.seed : layout.diagram_seed) + ',' + status + ',';
-  appendField(row, oneLine(error));
-  row += values;
-  row += '\n';
-  return {k, std::move(row), status != "complete"};
 }
 
 }  // namespace superblock::sweep

@@ -9,6 +9,11 @@ foreach(name wrong_api duplicate throws throws_other missing_type reserved_name)
   target_link_libraries(fixture_${name} PRIVATE superblock_core Qt6::Core)
   list(APPEND _fixture_targets fixture_${name})
 endforeach()
+# Blocks that crash, hang or exit on purpose, for sweep --isolate (tests/sweep).
+add_library(fixture_misbehave MODULE fixtures/misbehave.cpp fixtures/misbehave.json)
+set_target_properties(fixture_misbehave PROPERTIES AUTOMOC ON PREFIX "lib"
+  LIBRARY_OUTPUT_DIRECTORY "${_fixture_root}/misbehave")
+target_link_libraries(fixture_misbehave PRIVATE superblock_core Qt6::Core)
 # A "shared library" that is not one.
 file(MAKE_DIRECTORY "${_fixture_root}/corrupt")
 file(WRITE "${_fixture_root}/corrupt/libcorrupt.so" "this is not an ELF file\n")

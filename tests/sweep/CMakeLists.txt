@@ -25,10 +25,15 @@ superblock_add_test(test_sweep_report
 superblock_add_test(test_sweep_studies
   SOURCES test_sweep_studies.cpp sweep_helpers.cpp ${_cli_helpers}
   PLUGINS superblock superblock_std superblock_aero superblock_adaptive PROPERTIES TIMEOUT 600)
+# sweep --isolate and --case-timeout, with the blocks of tests/plugins that crash and hang on purpose.
+superblock_add_test(test_sweep_isolate
+  SOURCES test_sweep_isolate.cpp sweep_helpers.cpp ${_cli_helpers}
+  PLUGINS superblock superblock_std fixture_misbehave PROPERTIES TIMEOUT 300)
+target_compile_definitions(test_sweep_isolate PRIVATE FIXTURE_PLUGIN_ROOT="${PROJECT_BINARY_DIR}/test-plugins")
 # A plugin of tests/plugins that fails to load, for the warning under mpirun.
 add_dependencies(test_sweep_cli fixture_missing_type)
 target_compile_definitions(test_sweep_cli PRIVATE FIXTURE_PLUGIN_ROOT="${PROJECT_BINARY_DIR}/test-plugins")
-foreach(t test_sweep_cli test_sweep_mat test_sweep_report test_sweep_studies)
+foreach(t test_sweep_cli test_sweep_isolate test_sweep_mat test_sweep_report test_sweep_studies)
   target_include_directories(${t} PRIVATE "${PROJECT_SOURCE_DIR}/tests/cli")
   target_compile_definitions(${t} PRIVATE ${_defs})
 endforeach()

@@ -109,10 +109,18 @@ struct Layout {
   std::vector<Signal> final, max_abs;
   std::string diagram_hash;              // jsonHash of the probe's resolved diagram
   std::uint64_t diagram_seed = 0;
+  // The probe's blocks that allow one instance per process (OncePerProcess,
+  // sdk/process_bound.hpp): "block path: reason". Their cases must not run side by side in one
+  // process.
+  std::vector<std::string> once_per_process;
   std::vector<std::string> header() const;
   std::string headerLine() const;        // with the trailing newline
 
   static Layout probe(const SweepSpec& spec, const Registry& registry);
+  // The layout to and from JSON, for sweep --isolate's child processes (same binary on both
+  // ends). fromJson throws Error(Internal) on a document toJson did not write.
+  nlohmann::json toJson() const;
+  static Layout fromJson(const nlohmann::json& j);
 };
 
 struct CaseOutcome {
@@ -127,6 +135,11 @@ struct CaseOutcome {
 // with one Registry.
 CaseOutcome runCase(const SweepSpec& spec, const Layout& layout, const Registry& registry,
                     std::size_t k, const std::filesystem::path& out, SignalFormat format);
+
+// The row of case k when it produced none of its own (sweep --isolate: its process was killed by
+// a signal, timed out, or exited without a result): status "error", `error` in the error column,
+// every value column empty -- the row runCase writes for a case that does not load.
+CaseOutcome failedCase(const SweepSpec& spec, const Layout& layout, std::size_t k, const std::string& error);
 
 // The case folder name: k zero-padded to the width of the largest index.
 std::string caseFolder(std::size_t k, std::size_t count);
