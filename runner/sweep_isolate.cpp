@@ -172,7 +172,9 @@ Runner::Result Runner::runChild(const std::string& request) const {
   posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
   pid_t pid = 0;
   const Clock::time_point started = Clock::now();
-  const int spawned = ::posix_spawn(&pid, "/proc/self/exe", &files, &attr, argv.data(), environ);
+  // This process's own executable, even if its file was replaced since (a rebuild mid-sweep).
+  int spawned = ::posix_spawn(&pid, "/proc/self/exe", &files, &attr, argv.data(), environ);
+  if (spawned == ENOENT) spawned = ::posix_spawn(&pid, exe_.c_str(), &files, &attr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&files);
   posix_spawnattr_destroy(&attr);
   ::close(sv[1]);

@@ -4,9 +4,18 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <csignal>
+#include <fstream>
+#include <iterator>
+#include <thread>
+
+#include <spawn.h>
+#include <sys/wait.h>
 
 #include "superblock/host/sweep.hpp"
 #include "sweep_helpers.hpp"
+
+extern char** environ;
 
 namespace fs = std::filesystem;
 using namespace sbtest;
@@ -185,4 +194,90 @@ TEST(SweepIsolate, BlocksThatAllowOneInstancePerProcessIsolateTheirCasesOnThread
   const Table t = readTable(dir / "two" / "results.csv");
   ASSERT_EQ(t.rows.size(), 6u);
   for (std::size_t k = 0; k < 6; ++k) EXPECT_EQ(t.at(k, "status"), "complete") << t.at(k, "error");
+}
+
+namespace {
+
+// The processes whose command line holds "--isolate-child PPID": the children of sweep `parent`.
+std::vector<pid_t> childrenOf(pid_t parent) {
+  std::vector<pid_t> found;
+  const std::string mark = std::string("--isolate-child") + '\0' + std::to_string(parent) + '\0';
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator("/proc", ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream in(e.path() / "cmdline", std::ios::binary);
+    const std::string cmdline((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (cmdline.find(mark) != std::string::npos) found.push_back(static_cast<pid_t>(std::stol(name)));
+  }
+  return found;
+}
+
+}  // namespace
+
+// A sweep killed outright (SIGKILL: no handler runs) takes its hanging children with it.
+TEST(SweepIsolate, ChildrenEndWithTheSweep) {
+  const fs::path dir = scratchDir("isolate_parent_killed");
+  const fs::path file = dir / "hang.json";
+  writeText(file, R"({"format": "superblock-sweep/1", "diagram": ")" + sweepData("misbehave_lag.json") +
+                      R"(", "set": {"misbehave": 3}, "grid": {"a": [-1, -2, -3, -4]}})");
+  std::vector<std::string> args = {SUPERBLOCK_CLI, "sweep", file.string(), "--out", (dir / "out").string(),
+                                   "--isolate", "--threads", "2", "--quiet", "--plugin-path",
+                                   std::string(FIXTURE_PLUGIN_ROOT) + "/misbehave"};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  std::vector<std::string> env_s = {"SUPERBLOCK_FIXTURE_MISBEHAVE=1"};
+  for (char** e = environ; *e; ++e) env_s.emplace_back(*e);
+  std::vector<char*> envp;
+  for (auto& e : env_s) envp.push_back(e.data());
+  envp.push_back(nullptr);
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, SUPERBLOCK_CLI, nullptr, nullptr, argv.data(), envp.data()), 0);
+  // Both threads' children start (bounded wait), then the sweep is killed.
+  std::size_t seen = 0;
+  for (int i = 0; i < 1500 && seen < 2; ++i) {
+    seen = childrenOf(pid).size();
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  EXPECT_EQ(seen, 2u) << "two case processes at a time on 2 threads";
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  std::size_t left = 1;
+  for (int i = 0; i < 500 && left > 0; ++i) {
+    left = childrenOf(pid).size();
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  EXPECT_EQ(left, 0u) << "children of a killed sweep still run";
+  for (pid_t c : childrenOf(pid)) ::kill(c, SIGKILL);
+}
+
+// Under mpirun a rank does not start processes of its own: a block that allows one instance per
+// process cannot run on several threads of a rank (one thread per rank can), and --isolate is refused.
+TEST(SweepIsolate, UnderMpirunOncePerProcessNeedsOneThreadPerRank) {
+  if (std::string(SUPERBLOCK_MPIRUN).empty()) GTEST_SKIP() << "mpirun not installed";
+  const std::string env =
+      "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 "
+      "OMPI_MCA_btl_vader_single_copy_mechanism=none OMPI_MCA_btl=self,vader "
+      "ASAN_OPTIONS=\"${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0\" ";
+  auto mpi = [&](const fs::path& out, const std::string& extra) {
+    return shell(env + "timeout 300 " + SUPERBLOCK_MPIRUN + " --allow-run-as-root --oversubscribe -n 2 " +
+                 SUPERBLOCK_CLI + " sweep " + sweepData("once_grid.json") + " --out " + out.string() + " --quiet" +
+                 kPlugin + " " + extra);
+  };
+  const fs::path dir = scratchDir("isolate_mpi");
+  const Outcome threads = mpi(dir / "threads", "--threads 2");
+  EXPECT_NE(threads.exit_code, 0) << threads.output;
+  EXPECT_NE(threads.exit_code, 124) << "timed out: " << threads.output;
+  EXPECT_TRUE(contains(threads.output, "m: FixtureOncePerProcess allows one instance per process")) << threads.output;
+  EXPECT_TRUE(contains(threads.output, "run with --threads 1")) << threads.output;
+  const Outcome isolated = mpi(dir / "isolated", "--isolate");
+  EXPECT_NE(isolated.exit_code, 0) << isolated.output;
+  EXPECT_TRUE(contains(isolated.output, "--isolate is not available under mpirun")) << isolated.output;
+  const Outcome one = mpi(dir / "one", "--threads 1");
+  ASSERT_EQ(one.exit_code, 0) << one.output;
+  const Outcome local = sweepWith("", sweepData("once_grid.json"), dir / "local", "--threads 1");
+  ASSERT_EQ(local.exit_code, 0) << local.output;
+  EXPECT_EQ(readText(dir / "one" / "results.csv"), readText(dir / "local" / "results.csv"));
 }
