@@ -30,10 +30,18 @@ superblock_add_test(test_sweep_isolate
   SOURCES test_sweep_isolate.cpp sweep_helpers.cpp ${_cli_helpers}
   PLUGINS superblock superblock_std fixture_misbehave PROPERTIES TIMEOUT 300)
 target_compile_definitions(test_sweep_isolate PRIVATE FIXTURE_PLUGIN_ROOT="${PROJECT_BINARY_DIR}/test-plugins")
+# The same with the test FMUs that crash, hang and allow one instance per process (tests/fmi/fmus).
+if(TARGET superblock_fmi_plugin AND COMMAND superblock_use_test_fmus)
+  superblock_add_test(test_sweep_isolate_fmu
+    SOURCES test_sweep_isolate_fmu.cpp sweep_helpers.cpp ${_cli_helpers}
+    PLUGINS superblock superblock_std superblock_fmi_plugin PROPERTIES TIMEOUT 300)
+  superblock_use_test_fmus(test_sweep_isolate_fmu)
+  list(APPEND _sweep_cli_tests test_sweep_isolate_fmu)
+endif()
 # A plugin of tests/plugins that fails to load, for the warning under mpirun.
 add_dependencies(test_sweep_cli fixture_missing_type)
 target_compile_definitions(test_sweep_cli PRIVATE FIXTURE_PLUGIN_ROOT="${PROJECT_BINARY_DIR}/test-plugins")
-foreach(t test_sweep_cli test_sweep_isolate test_sweep_mat test_sweep_report test_sweep_studies)
+foreach(t test_sweep_cli test_sweep_isolate ${_sweep_cli_tests} test_sweep_mat test_sweep_report test_sweep_studies)
   target_include_directories(${t} PRIVATE "${PROJECT_SOURCE_DIR}/tests/cli")
   target_compile_definitions(${t} PRIVATE ${_defs})
 endforeach()

@@ -76,6 +76,25 @@ TEST(SweepIsolate, IsolatedCasesWriteTheSameBytesAsCasesInOneProcess) {
   EXPECT_TRUE(m["case_timeout"].is_null());
 }
 
+// The options that shape a case reach the children: --accelerate (one library for all the
+// children, from the cache), --solver, --format mat.
+TEST(SweepIsolate, ChildrenRunWithTheSweepsOptions) {
+  const fs::path dir = scratchDir("isolate_options");
+  const std::string options = "--accelerate --solver euler --format mat";
+  const std::string env = "SUPERBLOCK_CACHE_DIR=" + (dir / "cache").string() + " ";
+  const Outcome in_process = sweepWith(env, sweepData("isolate_grid.json"), dir / "threads", "--threads 1 " + options);
+  ASSERT_EQ(in_process.exit_code, 0) << in_process.output;
+  const Outcome isolated = sweepWith(env, sweepData("isolate_grid.json"), dir / "isolated", "--isolate --threads 2 " + options);
+  ASSERT_EQ(isolated.exit_code, 0) << isolated.output;
+  const std::string text = readText(dir / "isolated" / "results.csv");
+  EXPECT_EQ(text, readText(dir / "threads" / "results.csv"));
+  EXPECT_NE(text, reference().text) << "euler, not the diagram's rk4";
+  EXPECT_TRUE(fs::exists(dir / "isolated" / "cases" / superblock::sweep::caseFolder(3, 16) / "signals.mat"));
+  std::size_t libraries = 0;
+  for (const auto& f : fs::directory_iterator(dir / "cache" / "accelerator")) libraries += f.path().extension() == ".so";
+  EXPECT_EQ(libraries, 1u);
+}
+
 TEST(SweepIsolate, CrashingHangingAndExitingCasesAreRecordedAndTheOthersKeepTheirBytes) {
   const std::vector<std::string> ref = lines(reference().text);
   const fs::path dir = scratchDir("isolate_armed");
