@@ -2,12 +2,14 @@
 // sample_time applies to its Discrete, Inherited and Source blocks; else the type's rule decides:
 // Discrete -> the base step, Source and Continuous -> continuous, Constant -> constant, Inherited
 // -> from its inputs (all constant -> constant; one discrete rate besides constants -> that rate;
-// anything else -> continuous; no inputs -> constant). Discrete periods and offsets must be integer
+// anything else -> continuous; no inputs -> constant). A block that implements ChoosesSampleTime
+// (sdk/instance_rate.hpp) decides from the written one (own or enclosing) instead. Discrete periods and offsets must be integer
 // multiples of the base step (the grid of load/simulation.hpp).
 #include <cmath>
 
 #include "compile/compile_internal.hpp"
 #include "load/simulation.hpp"
+#include "superblock/sdk/instance_rate.hpp"
 
 namespace superblock {
 
@@ -73,6 +75,14 @@ void Compiler::resolveSampleTimes() {
           from = sb.path;
           break;
         }
+      }
+    }
+
+    if (const auto* c = dynamic_cast<const ChoosesSampleTime*>(n.block.get())) {
+      if (std::optional<SampleTime> own = c->chooseSampleTime(st, h); own && !(st && *own == *st)) {
+        st = own;
+        st_where = n.where;
+        from.clear();
       }
     }
 

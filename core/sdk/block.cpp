@@ -2,7 +2,9 @@
 
 #include "superblock/sdk/codegen.hpp"
 #include "superblock/sdk/declare.hpp"
+#include "superblock/sdk/instance_rate.hpp"
 #include "superblock/sdk/internal_state.hpp"
+#include "superblock/sdk/process_bound.hpp"
 #include "superblock/sdk/step_hints.hpp"
 
 namespace superblock {
@@ -184,5 +186,7 @@ StepHints::~StepHints() = default;
 CodeWriter::~CodeWriter() = default;
 GeneratesCode::~GeneratesCode() = default;
 ReadsWriteStamps::~ReadsWriteStamps() = default;
+ChoosesSampleTime::~ChoosesSampleTime() = default;
+OncePerProcess::~OncePerProcess() = default;
 
 }  // namespace superblock
