@@ -96,7 +96,7 @@ class FmuBlock : public Block, public ChoosesSampleTime, public OncePerProcess, 
         .metric("steps", &FmuBlock::steps_, "co-simulation: doStep calls")
         .when("co-simulation", [](const FmuBlock& b) { return b.opened_->kind == Kind::CoSimulation; })
         .sampleTime(SampleTimeRule::Source)
-        .example(R"({"id": "ball", "params": {"path": "models/BouncingBall.fmu", "interface": "me", "parameters": {"e": 0.7}}})");
+        .example(R"({"id": "lag", "params": {"path": "Lag.fmu", "interface": "me", "parameters": {"tau": 0.5, "k": 3}}})");
   }
 
   ~FmuBlock() override {
@@ -215,12 +215,15 @@ class FmuBlock : public Block, public ChoosesSampleTime, public OncePerProcess, 
       instance_->instantiate();
       started_ = true;
     }
-    try {
-      if (!par_set_.empty()) instance_->set(par_set_, par_values_.data());
-    } catch (const Error& e) {
-      throw Error(ErrorCode::ParamValue, par_where_, e.message());
+    // One at a time, so that a value the FMU refuses is located at its entry.
+    for (Param& q : params_) {
+      try {
+        if (q.is_string) instance_->setString(q.vr, q.text);
+        else instance_->set(q.set, q.values.data());
+      } catch (const Error& e) {
+        throw Error(ErrorCode::ParamValue, q.where, "the FMU refused the value: " + e.message());
+      }
     }
-    for (const auto& [vr, text] : par_strings_) instance_->setString(vr, text);
     instance_->enterInitialization(0.0, std::nullopt, ctx.t_final);
     instance_->exitInitialization();
     next_event_ = std::numeric_limits<double>::infinity();
@@ -402,15 +405,22 @@ class FmuBlock : public Block, public ChoosesSampleTime, public OncePerProcess, 
   std::string block_path_, once_key_;
   bool holds_once_ = false, started_ = false, stop_requested_ = false;
   std::unique_ptr<Instance> instance_;
-  ValueSet in_set_, out_set_, par_set_;
+  struct Param {
+    ValueSet set;
+    std::vector<double> values;
+    bool is_string = false;
+    std::uint32_t vr = 0;
+    std::string text;
+    Location where;
+  };
+  std::vector<Param> params_;
+  ValueSet in_set_, out_set_;
   ValueSet in_cont_set_, in_disc_set_;  // model exchange: the inputs by variability
   std::vector<std::size_t> disc_index_;  // model exchange: the discrete inputs' elements in in_values_
   std::vector<double> disc_last_;        // their values as last set
   bool disc_set_once_ = false;
-  std::vector<double> in_values_, out_values_, par_values_, z_, z_prev_;
+  std::vector<double> in_values_, out_values_, z_, z_prev_;
   std::vector<std::size_t> in_first_, out_first_;
-  std::vector<std::pair<std::uint32_t, std::string>> par_strings_;
-  Location par_where_;
   double next_event_ = std::numeric_limits<double>::infinity();
   double last_major_ = -1.0;
   long log_count_ = 0, events_ = 0, steps_ = 0;
@@ -424,8 +434,6 @@ void FmuBlock::checkParameters(const Params& p, const ModelDescription& md) {
   std::vector<std::string> settable;
   for (const Variable& v : md.variables)
     if (v.causality == Causality::Parameter && v.variability != Variability::Constant) settable.push_back(v.name);
-  std::size_t at = 0;
-  std::vector<std::pair<const Variable*, const ParamValue*>> numeric;
   for (const auto& [name, value] : parameters_) {
     Location w = value.where;
     if (w.block_path.empty()) w.block_path = p.blockLocation().block_path;
@@ -442,10 +450,13 @@ void FmuBlock::checkParameters(const Params& p, const ModelDescription& md) {
                       didYouMean(name, settable));
     const std::string what = "parameter '" + name + "' of " + fmu + " (" + toString(v.type) +
                              (v.dimensions.empty() ? "" : ", " + std::to_string(v.size()) + " elements") + ")";
+    Param q;
+    q.where = w;
     if (v.type == Type::String) {
       if (value.kind != ParamKind::String)
         throw Error(ErrorCode::ParamValue, w, what + " expects a string, written {\"text\": \"...\"}");
-      par_strings_.emplace_back(v.vr, value.text);
+      q.is_string = true, q.vr = v.vr, q.text = value.text;
+      params_.push_back(std::move(q));
       continue;
     }
     if (!carriedAsDouble(v.type))
@@ -457,29 +468,22 @@ void FmuBlock::checkParameters(const Params& p, const ModelDescription& md) {
       throw Error(ErrorCode::ParamValue, w,
                   what + " expects " + (v.size() == 1 ? std::string("one number") : std::to_string(v.size()) + " numbers") +
                       ", got " + std::to_string(m.size()));
-    for (Eigen::Index k = 0; k < m.size(); ++k) {
-      const double x = m.data()[k];
-      const bool integral = v.type != Type::Float64 && v.type != Type::Float32;
-      if (!std::isfinite(x) && integral)
-        throw Error(ErrorCode::ParamValue, w, what + " expects finite values, got " + num(x));
-      if (integral && x != std::nearbyint(x))
-        throw Error(ErrorCode::ParamValue, w, what + " expects an integer" + (v.type == Type::Boolean ? " (0 or 1) or a boolean" : "") + ", got " + num(x));
-      if (v.type == Type::Boolean && x != 0.0 && x != 1.0)
-        throw Error(ErrorCode::ParamValue, w, what + " expects true/false (or 0/1), got " + num(x));
-    }
-    numeric.emplace_back(&v, &value);
-    par_set_.add(v, at, v.size());
-    at += v.size();
-    par_where_ = w;
-  }
-  par_values_.clear();
-  for (const auto& [v, value] : numeric) {
+    const bool integral = v.type != Type::Float64 && v.type != Type::Float32;
     // Row-major for FMI 3 arrays (the standard's order); a matrix written as rows keeps it.
-    const Eigen::MatrixXd& m = value->number;
     for (Eigen::Index r = 0; r < m.rows(); ++r)
-      for (Eigen::Index c = 0; c < m.cols(); ++c) par_values_.push_back(m(r, c));
+      for (Eigen::Index c = 0; c < m.cols(); ++c) {
+        const double x = m(r, c);
+        if (integral && !std::isfinite(x)) throw Error(ErrorCode::ParamValue, w, what + " expects finite values, got " + num(x));
+        if (integral && x != std::nearbyint(x))
+          throw Error(ErrorCode::ParamValue, w,
+                      what + " expects an integer" + (v.type == Type::Boolean ? " (0 or 1) or a boolean" : "") + ", got " + num(x));
+        if (v.type == Type::Boolean && x != 0.0 && x != 1.0)
+          throw Error(ErrorCode::ParamValue, w, what + " expects true/false (or 0/1), got " + num(x));
+        q.values.push_back(x);
+      }
+    q.set.add(v, 0, v.size());
+    params_.push_back(std::move(q));
   }
-  if (parameters_.size() > 1) par_where_ = p.value("parameters").where;
 }
 
 // Opens the FMU of the block's `path` and decides the interface (before the block is made: the

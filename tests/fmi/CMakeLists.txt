@@ -8,3 +8,6 @@ pkg_check_modules(SB_TEST_LIBZIP REQUIRED IMPORTED_TARGET libzip)
 # The own test FMUs through a dlopen driver (no Superblock code under test: the FMI headers only).
 superblock_add_test(test_testfmu SOURCES test_testfmu.cpp LIBS PkgConfig::SB_TEST_LIBZIP ${CMAKE_DL_LIBS})
 superblock_use_test_fmus(test_testfmu)
+
+# The FMU block (H2).
+include(fmu_block_tests.cmake)

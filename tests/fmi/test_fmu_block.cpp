@@ -156,8 +156,10 @@ TEST_P(FmuBlock, ParameterErrorsAreLocated) {
   fails({{"tau", {1.0, 2.0}}}, "tau", "expects one number, got 2");
   fails({{"k", {{"text", "two"}}}}, "k", "expects a number, not a string");
   // A value the FMU itself refuses (tau <= 0): its message and a located error.
-  const Error e = sbt::errorOf([&] { sbt::run(lagDiagram(GetParam(), "cs", sim, {{"tau", -1.0}})); });
-  EXPECT_EQ(e.where().block_path, "m");
+  sbt::Diagram refused = sbt::Diagram::fromJson(lagDiagram(GetParam(), "cs", sim, {{"tau", -1.0}}));
+  const Error e = sbt::errorOf([&] { refused.model().initialize(); }, ErrorCode::ParamValue);
+  EXPECT_EQ(e.where().pointer, "/blocks/1/params/parameters/tau");
+  EXPECT_NE(e.message().find("returned error"), std::string::npos) << e.message();
 }
 
 TEST_P(FmuBlock, InterfaceAndStepChecks) {

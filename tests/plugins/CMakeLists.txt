@@ -25,6 +25,12 @@ foreach(p std aero adaptive)
     list(APPEND _built_plugins ${p})
   endif()
 endforeach()
+if(TARGET superblock_fmi_plugin)
+  list(APPEND _built_plugins fmi)
+endif()
 list(JOIN _built_plugins "," _built_plugins)
-superblock_add_test(test_consistency SOURCES test_consistency.cpp PLUGINS superblock_std superblock_aero superblock_adaptive)
+superblock_add_test(test_consistency SOURCES test_consistency.cpp
+  PLUGINS superblock_std superblock_aero superblock_adaptive superblock_fmi_plugin)
 target_compile_definitions(test_consistency PRIVATE SUPERBLOCK_BUILT_PLUGINS="${_built_plugins}")
+# The FMU block's example names the test FMU Lag.fmu (FMI 3), next to which it is taken to be written.
+superblock_use_test_fmus(test_consistency)

@@ -36,8 +36,12 @@ TEST(Consistency, EveryPluginAndTheCoreAreConsistent) {
   const auto examples = std::filesystem::path(SUPERBLOCK_SOURCE_DIR) / "diagrams/thesis/example.json";
   std::vector<std::string> plugins = builtPlugins();
   plugins.push_back("builtin");
+  // The FMU block's example names the test FMU "Lag.fmu": it is taken to be written next to it.
+  const auto fmu_examples = std::filesystem::path(SUPERBLOCK_TEST_FMU_DIR) / "fmi3/example.json";
   for (const auto& plugin : plugins)
-    EXPECT_EQ(sbt::checkConsistency(sbt::registry(), plugin, examples), std::vector<std::string>{}) << plugin;
+    EXPECT_EQ(sbt::checkConsistency(sbt::registry(), plugin, plugin == "fmi" ? fmu_examples : examples),
+              std::vector<std::string>{})
+        << plugin;
 }
 
 // The check finds what it is about: a type without docs, a plugin not loaded.
