@@ -9,5 +9,11 @@ pkg_check_modules(SB_TEST_LIBZIP REQUIRED IMPORTED_TARGET libzip)
 superblock_add_test(test_testfmu SOURCES test_testfmu.cpp LIBS PkgConfig::SB_TEST_LIBZIP ${CMAKE_DL_LIBS})
 superblock_use_test_fmus(test_testfmu)
 
-# The FMU block (H2).
+# The model description reader, the archive and its cache (superblock_fmi); the archive tests
+# write hostile zips with libzip directly.
+superblock_add_test(test_fmi_core
+  SOURCES test_model_description.cpp test_archive.cpp
+  LIBS superblock_fmi PkgConfig::SB_TEST_LIBZIP)
+
+# The FMU block (plugins/fmi).
 include(fmu_block_tests.cmake)
