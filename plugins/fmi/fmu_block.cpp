@@ -41,6 +41,16 @@ std::map<std::string, std::string>& onceHolders() {
   return m;
 }
 
+// An error of the FMU (openFmu and UnpackedFmu name the .fmu as its file) located at the block's
+// `path` parameter, the .fmu kept at the head of the message.
+Error atPath(const Error& e, const Params& p) {
+  Location w = p.value("path").where;
+  if (w.block_path.empty()) w.block_path = p.blockLocation().block_path;
+  if (w.file.empty()) w.file = p.blockLocation().file;
+  const std::string& fmu = e.where().file;
+  return Error(e.code(), w, fmu.empty() || e.message().starts_with(fmu) ? e.message() : fmu + ": " + e.message());
+}
+
 std::string kindWord(Kind k) { return k == Kind::ModelExchange ? "me" : "cs"; }
 
 std::string num(double v) {
@@ -120,6 +130,20 @@ class FmuBlock : public Block, public ChoosesSampleTime, public OncePerProcess, 
       p.fail("step", "step is " + num(step_) + "; expected a communication step > 0 s");
     checkParameters(p, md);
 
+    try {
+      openBinary(p);
+    } catch (const Error& e) {
+      throw atPath(e, p);
+    }
+    z_.assign(o.indicators, 0.0);
+    z_prev_.assign(o.indicators, 0.0);
+    messages_.resize(kKeptMessages);
+  }
+
+  // The once-per-process claim, the binary loaded and the value sets laid out.
+  void openBinary(const Params& p) {
+    const Opened& o = *opened_;
+    const ModelDescription& md = o.fmu.description;
     if (o.iface->can_be_instantiated_only_once_per_process) {
       std::error_code ec;
       std::filesystem::path bin = std::filesystem::weakly_canonical(o.fmu.binary(*o.iface), ec);
@@ -166,9 +190,6 @@ class FmuBlock : public Block, public ChoosesSampleTime, public OncePerProcess, 
       }
       disc_last_.assign(disc_index_.size(), 0.0);
     }
-    z_.assign(o.indicators, 0.0);
-    z_prev_.assign(o.indicators, 0.0);
-    messages_.resize(kKeptMessages);
   }
 
   // ---- ChoosesSampleTime / OncePerProcess ----
@@ -494,10 +515,9 @@ std::shared_ptr<const Opened> openFor(const Params& p) {
   try {
     o->fmu = openFmu(o->fmu_name);
   } catch (const Error& e) {
-    Location w = p.value("path").where;
-    if (w.block_path.empty()) w.block_path = p.blockLocation().block_path;
-    throw Error(e.code(), w, e.message());
+    throw atPath(e, p);
   }
+  if (!o->fmu.cache_warning.empty()) std::fprintf(stderr, "%s: %s\n", o->fmu_name.c_str(), o->fmu.cache_warning.c_str());
   const ModelDescription& md = o->fmu.description;
   const std::string want = p.string("interface");
   const bool cs = md.co_simulation.present, me = md.model_exchange.present;

@@ -3,6 +3,8 @@
 // w = k u, `count` the upward crossings of x through `level` (x := 0 at each with reset = true),
 // `late` = t >= t_event (a time event). Runs on a clean clone.
 #include <cmath>
+#include <initializer_list>
+#include <utility>
 #include <filesystem>
 #include <string>
 
@@ -20,6 +22,13 @@ using nlohmann::json;
 using superblock::Error;
 using superblock::ErrorCode;
 
+// A "connections" array (a braced list of pairs would read as a JSON object).
+json links(std::initializer_list<std::pair<const char*, const char*>> pairs) {
+  json a = json::array();
+  for (const auto& [from, to] : pairs) a.push_back(json::array({from, to}));
+  return a;
+}
+
 std::string lag(int fmi, const char* model = "Lag") {
   return (std::filesystem::path(SUPERBLOCK_TEST_FMU_DIR) / ("fmi" + std::to_string(fmi)) / (std::string(model) + ".fmu")).string();
 }
@@ -32,7 +41,7 @@ json lagDiagram(int fmi, const std::string& iface, const json& simulation, const
           {"blocks",
            {{{"id", "u"}, {"type", "Constant"}, {"params", {{"value", u}}}},
             {{"id", "m"}, {"type", "FMU"}, {"params", {{"path", lag(fmi, model)}, {"interface", iface}, {"parameters", parameters}}}}}},
-          {"connections", {{"u.y", "m.u"}}},
+          {"connections", links({{"u.y", "m.u"}})},
           {"log", {{{"signal", "m.y"}, {"name", "y"}}, {{"signal", "m.w"}, {"name", "w"}},
                    {{"signal", "m.count"}, {"name", "count"}}, {{"signal", "m.late"}, {"name", "late"}}}}};
 }
@@ -130,11 +139,11 @@ TEST_P(FmuBlock, FeedthroughFollowsTheModelStructure) {
               {"simulation", {{"t_final", 0.5}, {"step", 0.05}}},
               {"blocks", {{{"id", "m"}, {"type", "FMU"}, {"params", {{"path", lag(GetParam())}, {"interface", iface}}}},
                           {{"id", "fb"}, {"type", "Gain"}, {"params", {{"K", -1.0}}}}}},
-              {"connections", {{"m.y", "fb.u"}, {"fb.y", "m.u"}}},
+              {"connections", links({{"m.y", "fb.u"}, {"fb.y", "m.u"}})},
               {"log", {{{"signal", "m.y"}, {"name", "y"}}}}};
     const sbt::Result r = sbt::run(d);
     ASSERT_TRUE(r.complete());
-    d["connections"] = {{"m.w", "fb.u"}, {"fb.y", "m.u"}};
+    d["connections"] = links({{"m.w", "fb.u"}, {"fb.y", "m.u"}});
     sbt::errorOf([&] { sbt::run(d); }, ErrorCode::AlgebraicLoop);
   }
 }
@@ -220,7 +229,7 @@ TEST_P(FmuBlock, Linearize) {
                             {{"id", "m"}, {"type", "FMU"}, {"params", {{"path", lag(GetParam())}, {"interface", iface}, {"parameters", {{"tau", tau}, {"k", k}}}}}},
                             {{"id", "y"}, {"type", "Outport"}},
                             {{"id", "w"}, {"type", "Outport"}}}},
-                {"connections", {{"u.y", "m.u"}, {"m.y", "y.u"}, {"m.w", "w.u"}}}};
+                {"connections", links({{"u.y", "m.u"}, {"m.y", "y.u"}, {"m.w", "w.u"}})}};
   };
   sbt::Diagram me = sbt::Diagram::fromJson(diagram("me"));
   const superblock::analysis::LinearModel lm = superblock::analysis::linearize(me.node(), me.model(), {});

@@ -230,7 +230,7 @@ TEST_P(ReferenceFmu, FeedthroughPassesInputsThrough) {
     for (const auto& [in, out] : pairs) {
       // A ramp 0, 1, 2, ... sampled at the step (rounded to nearest going into the integers).
       d["blocks"].push_back({{"id", "s" + std::to_string(k)}, {"type", "Ramp"}, {"params", {{"slope", 10.0}}}, {"sample_time", 0.1}});
-      d["connections"].push_back({"s" + std::to_string(k) + ".y", "m." + in});
+      d["connections"].push_back(json::array({"s" + std::to_string(k) + ".y", "m." + in}));
       d["log"].push_back({{"signal", "m." + out}, {"name", out}});
       ++k;
     }
