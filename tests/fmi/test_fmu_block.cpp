@@ -130,20 +130,23 @@ TEST_P(FmuBlock, ModelExchangeStateResetsRestartTheSolver) {
   EXPECT_EQ(resets, 2);
 }
 
-// Feedthrough from ModelStructure: y depends on no input (a loop through it is fine), w on u
-// (a loop through it is an algebraic loop).
+// Feedthrough from ModelStructure: y depends on no input, w on u. The engine orders a block as a
+// whole, so a loop into u is algebraic whichever output closes it (w here).
 TEST_P(FmuBlock, FeedthroughFollowsTheModelStructure) {
   for (const char* iface : {"me", "cs"}) {
     SCOPED_TRACE(iface);
+    const sbt::Bench bench("FMU", {{"path", lag(GetParam())}, {"interface", iface}});
+    ASSERT_EQ(bench.outputs().size(), 4u);
+    EXPECT_EQ(bench.outputs()[0].name, "y");
+    EXPECT_EQ(bench.outputs()[1].name, "w");
+    EXPECT_FALSE(bench.instance().feedthrough(0, 0));  // u -> y
+    EXPECT_TRUE(bench.instance().feedthrough(0, 1));   // u -> w
+    EXPECT_FALSE(bench.instance().feedthrough(0, 2));  // u -> count
     json d = {{"format", "superblock/1"},
               {"simulation", {{"t_final", 0.5}, {"step", 0.05}}},
               {"blocks", {{{"id", "m"}, {"type", "FMU"}, {"params", {{"path", lag(GetParam())}, {"interface", iface}}}},
                           {{"id", "fb"}, {"type", "Gain"}, {"params", {{"K", -1.0}}}}}},
-              {"connections", links({{"m.y", "fb.u"}, {"fb.y", "m.u"}})},
-              {"log", {{{"signal", "m.y"}, {"name", "y"}}}}};
-    const sbt::Result r = sbt::run(d);
-    ASSERT_TRUE(r.complete());
-    d["connections"] = links({{"m.w", "fb.u"}, {"fb.y", "m.u"}});
+              {"connections", links({{"m.w", "fb.u"}, {"fb.y", "m.u"}})}};
     sbt::errorOf([&] { sbt::run(d); }, ErrorCode::AlgebraicLoop);
   }
 }

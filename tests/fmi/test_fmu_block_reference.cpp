@@ -183,16 +183,15 @@ TEST_P(ReferenceFmu, ModelExchangeBouncingBallWithDopri5LocatesTheImpacts) {
   const sbt::Result r = sbt::run(
       fmuDiagram(fmuDir(GetParam()) / "BouncingBall.fmu", "me", sim, {"h", "v"}, {{"parameters", {{"e", e}}}}));
   ASSERT_TRUE(r.complete()) << (r.error() ? r.error()->what() : "");
-  // The apex after the first impact: v = 0 at t1 + e sqrt(2 h0 / g) = t1 (1 + e).
-  const double apex = t1 * (1.0 + e);
   EXPECT_NEAR(r.series("h").window(t1 + 0.01, 1.2).max(), e * e, 1e-6);
-  EXPECT_NEAR(r.series("v").nearest(t1 + 0.05), e * g * t1 - g * (t1 + 0.05 - t1), 1e-3);  // on the grid near it
+  const double t = 0.5;  // after the first impact: v = e g t1 - g (t - t1)
+  EXPECT_NEAR(r.at("v", t), e * g * t1 - g * (t - t1), 1e-8);
+  EXPECT_NEAR(r.at("h", t), e * g * t1 * (t - t1) - 0.5 * g * (t - t1) * (t - t1), 1e-8);
   EXPECT_GE(r.metrics("m").at("fmu_events").get<long>(), 1);
   bool found = false;
   for (const auto& ev : r.raw().events)
     if (ev.kind == superblock::EventKind::ZeroCrossing && std::abs(ev.t - t1) < 1e-8) found = true;
   EXPECT_TRUE(found) << "no zero crossing located at t1 = " << t1;
-  (void)apex;
 }
 
 // Stair by model exchange with dopri5: the FMU's next event times are time events the run lands
@@ -226,6 +225,15 @@ TEST_P(ReferenceFmu, FeedthroughPassesInputsThrough) {
   for (const char* iface : {"cs", "me"}) {
     SCOPED_TRACE(iface);
     json d = fmuDiagram(fmuDir(fmi) / "Feedthrough.fmu", iface, {{"t_final", 1.0}, {"step", 0.1}, {"solver", "euler"}}, {});
+    // Every input is connected: the pairs' to ramps, the others to a constant 1.
+    const sbt::Bench bench("FMU", {{"path", (fmuDir(fmi) / "Feedthrough.fmu").string()}, {"interface", iface}});
+    for (const auto& port : bench.inputs()) {
+      bool paired = false;
+      for (const auto& pr : pairs) paired = paired || pr.first == port.name;
+      if (paired) continue;
+      d["blocks"].push_back({{"id", "c_" + port.name}, {"type", "Constant"}, {"params", {{"value", 1.0}}}});
+      d["connections"].push_back(json::array({"c_" + port.name + ".y", "m." + port.name}));
+    }
     int k = 0;
     for (const auto& [in, out] : pairs) {
       // A ramp 0, 1, 2, ... sampled at the step (rounded to nearest going into the integers).
