@@ -87,9 +87,9 @@ class FmuBlock : public Block, public ChoosesSampleTime, public OncePerProcess, 
         .unit("s")
         .atLeast(0)
         .param("logging", &FmuBlock::logging_, false, "the FMU's debug logging (its errors and warnings are always shown)")
-        .inputsFrom("one per FMU input", "an FMU variable of causality input",
+        .inputsFrom("<one per FMU input>", "an FMU variable of causality input",
                     [](const FmuBlock& b) { return b.opened_->in_ports; })
-        .outputsFrom("one per FMU output", "an FMU variable of causality output",
+        .outputsFrom("<one per FMU output>", "an FMU variable of causality output",
                      [](const FmuBlock& b) { return b.opened_->out_ports; })
         .continuousStates("model exchange: the FMU's continuous states",
                           [](const FmuBlock& b) { return static_cast<int>(b.opened_->states); })
