@@ -5,6 +5,7 @@
 #   LagCrash  Lag that raises SIGSEGV once the time reaches its parameter trip_time
 #   LagHang   Lag that sleeps forever once the time reaches trip_time
 #   LagOnce   Lag with canBeInstantiatedOnlyOncePerProcess="true" (refuses a second live instance)
+#   LagArray  (FMI 3 only) Lag with an array input v[3] and an array output kv = k * v
 # into ${SUPERBLOCK_TEST_FMU_DIR}/fmi<2|3>/<Name>.fmu. A test that uses them calls
 # superblock_use_test_fmus(<target>): it builds them first and defines SUPERBLOCK_TEST_FMU_DIR.
 # The Reference FMUs: reference_fmus.cmake (superblock_use_reference_fmus). The bad-FMU corpus
@@ -12,7 +13,7 @@
 enable_language(C)
 
 set(SUPERBLOCK_TEST_FMU_DIR "${CMAKE_CURRENT_BINARY_DIR}" CACHE INTERNAL "The built test FMUs: fmi<2|3>/<Name>.fmu")
-set(SUPERBLOCK_TEST_FMU_NAMES Lag LagCrash LagHang LagOnce CACHE INTERNAL "The test FMUs")
+set(SUPERBLOCK_TEST_FMU_NAMES Lag LagCrash LagHang LagOnce CACHE INTERNAL "The test FMUs of FMI 2 and 3")
 
 set(_fmu_files "")
 foreach(fmi 2 3)
@@ -21,7 +22,11 @@ foreach(fmi 2 3)
   else()
     set(_platform x86_64-linux)
   endif()
-  foreach(model IN LISTS SUPERBLOCK_TEST_FMU_NAMES)
+  set(_models ${SUPERBLOCK_TEST_FMU_NAMES})
+  if(fmi EQUAL 3)
+    list(APPEND _models LagArray)
+  endif()
+  foreach(model IN LISTS _models)
     set(_stage "${CMAKE_CURRENT_BINARY_DIR}/stage/fmi${fmi}/${model}")
     set(_fmu "${CMAKE_CURRENT_BINARY_DIR}/fmi${fmi}/${model}.fmu")
     set(_target superblock_testfmu_fmi${fmi}_${model})
@@ -32,9 +37,17 @@ foreach(fmi 2 3)
     set(LAG_ONCE false)
     set(LAG_FMI2_EXTRA "")
     set(LAG_FMI3_EXTRA "")
+    set(LAG_FMI3_EXTRA_OUTPUTS "")
+    set(LAG_FMI3_EXTRA_INITIAL "")
     set(_defines LAG_TOKEN="${LAG_TOKEN}")
     if(model STREQUAL "Lag")
       set(LAG_DESCRIPTION "First-order lag x' = (u - x)/tau with a feedthrough output, a state event and a time event")
+    elseif(model STREQUAL "LagArray")
+      set(LAG_DESCRIPTION "Lag with an array input v and an array output kv = k v")
+      list(APPEND _defines LAG_ARRAY)
+      set(LAG_FMI3_EXTRA "    <Float64 name=\"v\" valueReference=\"17\" causality=\"input\" variability=\"continuous\" start=\"1 2 3\" description=\"An array input\"><Dimension start=\"3\"/></Float64>\n    <Float64 name=\"kv\" valueReference=\"18\" causality=\"output\" variability=\"continuous\" initial=\"calculated\" description=\"k v\"><Dimension start=\"3\"/></Float64>\n")
+      set(LAG_FMI3_EXTRA_OUTPUTS "    <Output valueReference=\"18\" dependencies=\"17\"/>\n")
+      set(LAG_FMI3_EXTRA_INITIAL "    <InitialUnknown valueReference=\"18\" dependencies=\"11 17\"/>\n")
     elseif(model STREQUAL "LagOnce")
       set(LAG_DESCRIPTION "Lag that can be instantiated only once per process")
       set(LAG_ONCE true)
@@ -79,6 +92,28 @@ foreach(fmi 2 3)
   endforeach()
 endforeach()
 add_custom_target(superblock_test_fmus ALL DEPENDS ${_fmu_files})
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SB_TEST_LIBZIP REQUIRED IMPORTED_TARGET GLOBAL libzip)
+
+# The bad-FMU cases of the invalid corpus, generated into SUPERBLOCK_GENERATED_INVALID_DIR next
+# to their diagrams; their .expect files are in tests/data/invalid (fmu_*.expect).
+set(SUPERBLOCK_GENERATED_INVALID_DIR "${PROJECT_BINARY_DIR}/tests/data/invalid" CACHE INTERNAL
+    "Generated cases of the invalid-input corpus")
+add_executable(superblock_bad_fmus bad_fmus.cpp)
+target_link_libraries(superblock_bad_fmus PRIVATE PkgConfig::SB_TEST_LIBZIP)
+set(_bad "${SUPERBLOCK_GENERATED_INVALID_DIR}")
+set(_bad_files "")
+foreach(c corrupt_zip zip_slip missing_binary malformed_xml)
+  list(APPEND _bad_files "${_bad}/fmus/${c}.fmu" "${_bad}/fmu_${c}.json")
+endforeach()
+list(APPEND _bad_files "${_bad}/fmus/Lag.fmu" "${_bad}/fmu_missing_variable.json")
+add_custom_command(OUTPUT ${_bad_files}
+  COMMAND superblock_bad_fmus "${CMAKE_CURRENT_BINARY_DIR}/fmi3/Lag.fmu" "${CMAKE_CURRENT_BINARY_DIR}/fmi2/Lag.fmu" "${_bad}"
+  DEPENDS superblock_bad_fmus "${CMAKE_CURRENT_BINARY_DIR}/fmi3/Lag.fmu" "${CMAKE_CURRENT_BINARY_DIR}/fmi2/Lag.fmu"
+  COMMENT "Writing the bad-FMU corpus cases"
+  VERBATIM)
+add_custom_target(superblock_bad_fmu_corpus ALL DEPENDS ${_bad_files})
 
 function(superblock_use_test_fmus target)
   add_dependencies(${target} superblock_test_fmus)
