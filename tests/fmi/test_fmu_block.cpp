@@ -278,6 +278,29 @@ TEST_P(FmuBlock, StepLoopAllocatesNothing) {
   }
 }
 
+// An FMI 3 array variable is a vector port: LagArray's input v[3] and output kv = k v (feedthrough),
+// both ways; a signal of another width is a width error naming the port.
+TEST(FmuBlockArrays, ArrayVariablesAreVectorPorts) {
+  for (const char* iface : {"cs", "me"}) {
+    SCOPED_TRACE(iface);
+    json d = {{"format", "superblock/1"},
+              {"simulation", {{"t_final", 0.3}, {"step", 0.1}}},
+              {"blocks", {{{"id", "u"}, {"type", "Constant"}, {"params", {{"value", 1.0}}}},
+                          {{"id", "v"}, {"type", "Constant"}, {"params", {{"value", {0.5, -1.0, 4.0}}}}},
+                          {{"id", "m"}, {"type", "FMU"}, {"params", {{"path", lag(3, "LagArray")}, {"interface", iface}, {"parameters", {{"k", 2.5}}}}}}}},
+              {"connections", links({{"u.y", "m.u"}, {"v.y", "m.v"}})},
+              {"log", {{{"signal", "m.kv"}, {"name", "kv"}}}}};
+    const sbt::Result r = sbt::run(d);
+    ASSERT_TRUE(r.complete()) << (r.error() ? r.error()->what() : "");
+    EXPECT_EQ(r.at("kv", 0.2, 0), 1.25);
+    EXPECT_EQ(r.at("kv", 0.2, 1), -2.5);
+    EXPECT_EQ(r.at("kv", 0.2, 2), 10.0);
+    d["blocks"][1]["params"]["value"] = {1.0, 2.0};
+    const Error e = sbt::errorOf([&] { sbt::run(d); }, ErrorCode::Width);
+    EXPECT_NE(std::string(e.what()).find("v"), std::string::npos) << e.what();
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Fmi, FmuBlock, ::testing::Values(2, 3), [](const auto& info) {
   return "Fmi" + std::to_string(info.param);
 });
