@@ -21,7 +21,8 @@ using namespace superblock::fmi;
 
 constexpr int kMaxEventIterations = 100;  // updateDiscreteStates calls at one event
 constexpr std::size_t kKeptMessages = 50;  // log messages kept for run.json (all are counted)
-constexpr std::size_t kMessageBytes = 512;
+constexpr std::size_t kMessageBytes = 512;  // of each kept message (longer ones are cut)
+constexpr long kPrintedMessages = 1000;      // messages written to stderr per run
 
 // The FMU opened for one block: archive, interface, ports. Shared by the block and its rules.
 struct Opened {
@@ -308,8 +309,12 @@ class FmuBlock : public Block, public ChoosesSampleTime, public OncePerProcess, 
 
   // ---- LogSink ----
   void message(const char* status, const char* category, const char* text) noexcept override {
-    std::fprintf(stderr, "%s: FMU %s [%s%s%s]: %s\n", block_path_.c_str(), opened_->fmu_name.c_str(), status,
-                 category[0] ? ", " : "", category, text);
+    if (log_count_ < kPrintedMessages)
+      std::fprintf(stderr, "%s: FMU %s [%s%s%s]: %s\n", block_path_.c_str(), opened_->fmu_name.c_str(), status,
+                   category[0] ? ", " : "", category, text);
+    else if (log_count_ == kPrintedMessages)
+      std::fprintf(stderr, "%s: FMU %s: further messages are counted in run.json, not shown\n", block_path_.c_str(),
+                   opened_->fmu_name.c_str());
     if (log_count_ < static_cast<long>(messages_.size())) {
       Message& m = messages_[static_cast<std::size_t>(log_count_)];
       std::snprintf(m.status.data(), m.status.size(), "%s", status);

@@ -278,6 +278,22 @@ TEST_P(FmuBlock, StepLoopAllocatesNothing) {
   }
 }
 
+// A second run of the same compiled model (the FMU reset, parameters set again) is the same bit for
+// bit, by model exchange (events included) and co-simulation.
+TEST_P(FmuBlock, ASecondRunIsTheSame) {
+  for (const char* iface : {"me", "cs"}) {
+    SCOPED_TRACE(iface);
+    sbt::Diagram d = sbt::Diagram::fromJson(lagDiagram(GetParam(), iface,
+                                                       {{"t_final", 2.0}, {"step", 0.05}, {"solver", "dopri5"}},
+                                                       {{"tau", 0.3}, {"reset", true}}));
+    const sbt::Result first = d.run();
+    const sbt::Result second = d.run();
+    ASSERT_TRUE(first.complete());
+    EXPECT_GT(first.at("count", 2.0), 2.0);
+    EXPECT_EQ(sbt::difference(first, second), "");
+  }
+}
+
 // An FMI 3 array variable is a vector port: LagArray's input v[3] and output kv = k v (feedthrough),
 // both ways; a signal of another width is a width error naming the port.
 TEST(FmuBlockArrays, ArrayVariablesAreVectorPorts) {

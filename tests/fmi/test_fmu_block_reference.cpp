@@ -136,6 +136,8 @@ void runCs(const Model& m, int fmi) {
   EXPECT_EQ(d.rows, ref.rows.size() * m.outputs.size());
   EXPECT_LE(d.worst, 1e-6);
   EXPECT_EQ(r.metrics("m").at("steps").get<long>(), std::lround(t_end / m.cs_step));
+  std::printf("[ measured ] %s FMI %d cs step %g: worst deviation %.3g over %zu values\n", m.name, fmi, m.cs_step,
+              d.worst, d.rows);
 }
 
 void runMe(const Model& m, int fmi) {
