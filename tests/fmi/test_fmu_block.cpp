@@ -176,6 +176,11 @@ TEST_P(FmuBlock, ParameterErrorsAreLocated) {
 
 TEST_P(FmuBlock, InterfaceAndStepChecks) {
   const json sim = {{"t_final", 0.1}, {"step", 0.05}};
+  // "auto": co-simulation when the FMU has it (Lag has both).
+  const sbt::Result r = sbt::run(lagDiagram(GetParam(), "auto", sim));
+  ASSERT_TRUE(r.complete());
+  EXPECT_EQ(r.metrics("m").at("fmu").at("interface").get<std::string>(), "cs");
+  EXPECT_EQ(r.metrics("m").at("fmu").at("fmi_version").get<std::string>(), GetParam() == 2 ? "2.0" : "3.0");
   json d = lagDiagram(GetParam(), "me", sim);
   d["blocks"][1]["params"]["step"] = 0.1;
   const Error e = sbt::errorOf([&] { sbt::run(d); }, ErrorCode::ParamValue);
