@@ -130,6 +130,9 @@ class FmuBlock : public Block, public ChoosesSampleTime, public OncePerProcess, 
     if (o.kind == Kind::CoSimulation && p.given("step") && !(step_ > 0.0 && std::isfinite(step_)))
       p.fail("step", "step is " + num(step_) + "; expected a communication step > 0 s");
     checkParameters(p, md);
+    step_where_ = p.value("step").where;
+    if (step_where_.block_path.empty()) step_where_.block_path = block_path_;
+    if (step_where_.file.empty()) step_where_.file = p.blockLocation().file;
 
     try {
       openBinary(p);
@@ -196,9 +199,27 @@ class FmuBlock : public Block, public ChoosesSampleTime, public OncePerProcess, 
   // ---- ChoosesSampleTime / OncePerProcess ----
   std::optional<SampleTime> chooseSampleTime(const std::optional<SampleTime>& given, double base_step) const override {
     if (opened_->kind == Kind::ModelExchange) return std::nullopt;  // Source: continuous (states need it)
-    if (step_ > 0.0) return SampleTime::discrete(step_);
+    // Off the base-step grid: said here, where the step came from (compile would name the rate).
+    auto onGrid = [&](double v) {
+      const double k = v / base_step;
+      return k >= 1.0 - 1e-9 && std::abs(k - std::nearbyint(k)) <= 1e-9 * k;
+    };
+    if (step_ > 0.0) {
+      if (!onGrid(step_))
+        throw Error(ErrorCode::ParamValue, step_where_,
+                    "parameter 'step': the communication step " + num(step_) + " s is not a multiple of the base step " +
+                        num(base_step) + " s");
+      return SampleTime::discrete(step_);
+    }
     if (given) return given;  // a continuous one is refused by initialize()
-    if (opened_->fmu.description.default_experiment.step_size) return SampleTime::discrete(*opened_->fmu.description.default_experiment.step_size);
+    if (const auto& de = opened_->fmu.description.default_experiment.step_size) {
+      if (!onGrid(*de))
+        throw Error(ErrorCode::SampleTime, where(),
+                    "the communication step " + num(*de) + " s (the DefaultExperiment stepSize of FMU '" +
+                        opened_->fmu_name + "') is not a multiple of the base step " + num(base_step) +
+                        " s; give the block a `step` or a sample_time");
+      return SampleTime::discrete(*de);
+    }
     return SampleTime::discrete(base_step);
   }
   bool oncePerProcess() const override { return opened_->iface->can_be_instantiated_only_once_per_process; }
@@ -427,6 +448,7 @@ class FmuBlock : public Block, public ChoosesSampleTime, public OncePerProcess, 
   std::string path_, interface_ = "auto";
   ParamObject parameters_;
   double step_ = 0.0, comm_step_ = 0.0, t_final_ = 0.0;
+  Location step_where_;
   bool logging_ = false;
   std::string block_path_, once_key_;
   bool holds_once_ = false, started_ = false, stop_requested_ = false;

@@ -83,10 +83,16 @@ TEST_P(FmuBlock, CoSimulationStepIsTheBlocksRate) {
   EXPECT_NEAR(held.at("y", 0.2), 1.0 - std::exp(-0.2), 1e-12);
   EXPECT_EQ(held.at("y", 0.35), held.at("y", 0.2));  // held until the next communication point
   EXPECT_NEAR(held.at("y", 0.4), 1.0 - std::exp(-0.4), 1e-12);
-  // Not on the grid of the base step: a located sample-time error.
+  // Not on the grid of the base step: located at `step`.
   d["blocks"][1]["params"]["step"] = 0.07;
-  const Error e = sbt::errorOf([&] { sbt::run(d); }, ErrorCode::SampleTime);
+  const Error e = sbt::errorOf([&] { sbt::run(d); }, ErrorCode::ParamValue);
+  EXPECT_EQ(e.where().pointer, "/blocks/1/params/step");
   EXPECT_EQ(e.where().block_path, "m");
+  EXPECT_NE(e.message().find("not a multiple of the base step 0.05"), std::string::npos) << e.message();
+  // The FMU's DefaultExperiment stepSize (0.1) off the grid of a base step of 0.03: said so.
+  json off = lagDiagram(GetParam(), "cs", {{"t_final", 0.3}, {"step", 0.03}});
+  const Error de = sbt::errorOf([&] { sbt::run(off); }, ErrorCode::SampleTime);
+  EXPECT_NE(de.message().find("DefaultExperiment stepSize"), std::string::npos) << de.message();
 }
 
 // Model exchange with dopri5: the state follows 1 - exp(-t/tau); the crossing of `level` is a
