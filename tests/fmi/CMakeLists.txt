@@ -24,3 +24,6 @@ superblock_use_reference_fmus(test_fmu_info)
 superblock_add_test(test_testfmu_open SOURCES test_testfmu_open.cpp LIBS superblock_fmi ${CMAKE_DL_LIBS})
 superblock_use_test_fmus(test_testfmu_open)
 superblock_use_reference_fmus(test_testfmu_open)
+
+# The FMU block (plugins/fmi).
+include(fmu_block_tests.cmake)
