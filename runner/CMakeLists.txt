@@ -1,7 +1,7 @@
 add_executable(superblock main.cpp cli_common.cpp cmd_run.cpp cmd_check.cpp cmd_blocks.cpp
   cmd_linearize.cpp cmd_analyze.cpp cmd_sweep.cpp cmd_report.cpp sweep_progress.cpp sweep_queues.cpp sweep_mpi_common.cpp
-  cli_output.cpp cmd_schema.cpp cmd_draw.cpp cmd_fmt.cpp)
-target_link_libraries(superblock PRIVATE superblock_core superblock_analysis Qt6::Core)
+  cli_output.cpp cmd_schema.cpp cmd_draw.cpp cmd_fmt.cpp cmd_export_fmu.cpp)
+target_link_libraries(superblock PRIVATE superblock_core superblock_analysis superblock_fmu_export Qt6::Core)
 superblock_pch(superblock)
 superblock_unity(superblock)
 add_dependencies(superblock superblock_mat)  # --format mat loads it at run time

@@ -19,6 +19,7 @@ int reportCommand(const QStringList& args);
 int schemaCommand(const QStringList& args);
 int drawCommand(const QStringList& args);
 int fmtCommand(const QStringList& args);
+int exportFmuCommand(const QStringList& args);
 
 // Options shared by linearize and analyze: --at, --block, --inputs, --outputs, --delta, --json.
 void addLinearizeOptions(QCommandLineParser& parser);

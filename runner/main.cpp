@@ -26,6 +26,7 @@ const char* kUsage =
     "  schema             JSON Schema of the diagram format for the loaded block types\n"
     "  draw DIAGRAM       the diagram as Graphviz DOT, or SVG with --out FILE.svg\n"
     "  fmt DIAGRAM...     canonical key order and layout (--check, --in-place)\n"
+    "  export-fmu DIAGRAM the diagram as a co-simulation FMU (FMI 3 or 2): --out NAME.fmu\n"
     "\n"
     "Run 'superblock <command> --help' for the options of a command.\n"
     "Exit codes: 0 done, 1 the run failed, 2 invalid input.\n";
@@ -63,6 +64,7 @@ int main(int argc, char** argv) {
       {"schema", superblock::cli::schemaCommand},
       {"draw", superblock::cli::drawCommand},
       {"fmt", superblock::cli::fmtCommand},
+      {"export-fmu", superblock::cli::exportFmuCommand},
   };
   const auto it = commands.find(command);
   if (it == commands.end()) {

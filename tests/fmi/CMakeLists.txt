@@ -8,3 +8,13 @@ pkg_check_modules(SB_TEST_LIBZIP REQUIRED IMPORTED_TARGET libzip)
 # The own test FMUs through a dlopen driver (no Superblock code under test: the FMI headers only).
 superblock_add_test(test_testfmu SOURCES test_testfmu.cpp LIBS PkgConfig::SB_TEST_LIBZIP ${CMAKE_DL_LIBS})
 superblock_use_test_fmus(test_testfmu)
+
+# export-fmu: a co-simulation master linked with nothing of Superblock (run with an empty
+# environment), and the tests that drive exported FMUs with it against `superblock run`.
+add_executable(export_driver export_driver.cpp)
+target_include_directories(export_driver PRIVATE "${PROJECT_SOURCE_DIR}/core/include")
+target_link_libraries(export_driver PRIVATE ${CMAKE_DL_LIBS})
+superblock_add_test(test_export SOURCES test_export.cpp "${PROJECT_SOURCE_DIR}/tests/cli/cli_helpers.cpp"
+  LIBS superblock_fmi PLUGINS superblock superblock_std export_driver superblock_fmu_loader superblock_fmu_runtime)
+target_include_directories(test_export PRIVATE "${PROJECT_SOURCE_DIR}/tests/cli")
+target_compile_definitions(test_export PRIVATE EXPORT_DRIVER="$<TARGET_FILE:export_driver>")
