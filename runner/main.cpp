@@ -26,6 +26,7 @@ const char* kUsage =
     "  schema             JSON Schema of the diagram format for the loaded block types\n"
     "  draw DIAGRAM       the diagram as Graphviz DOT, or SVG with --out FILE.svg\n"
     "  fmt DIAGRAM...     canonical key order and layout (--check, --in-place)\n"
+    "  fmu info FILE.fmu  what an FMU declares: interfaces, variables, port names (--json)\n"
     "  export-fmu DIAGRAM the diagram as a co-simulation FMU (FMI 3 or 2): --out NAME.fmu\n"
     "\n"
     "Run 'superblock <command> --help' for the options of a command.\n"
@@ -64,6 +65,7 @@ int main(int argc, char** argv) {
       {"schema", superblock::cli::schemaCommand},
       {"draw", superblock::cli::drawCommand},
       {"fmt", superblock::cli::fmtCommand},
+      {"fmu", superblock::cli::fmuCommand},
       {"export-fmu", superblock::cli::exportFmuCommand},
   };
   const auto it = commands.find(command);

@@ -9,6 +9,17 @@ pkg_check_modules(SB_TEST_LIBZIP REQUIRED IMPORTED_TARGET libzip)
 superblock_add_test(test_testfmu SOURCES test_testfmu.cpp LIBS PkgConfig::SB_TEST_LIBZIP ${CMAKE_DL_LIBS})
 superblock_use_test_fmus(test_testfmu)
 
+# The model description reader, the archive and its cache (superblock_fmi); the archive tests
+# write hostile zips with libzip directly.
+superblock_add_test(test_fmi_core
+  SOURCES test_model_description.cpp test_archive.cpp
+  LIBS superblock_fmi PkgConfig::SB_TEST_LIBZIP)
+
+# superblock fmu info on the test FMU and (when present) a Reference FMU.
+superblock_add_test(test_fmu_info SOURCES test_fmu_info.cpp PLUGINS superblock)
+superblock_use_test_fmus(test_fmu_info)
+superblock_use_reference_fmus(test_fmu_info)
+
 # export-fmu: a co-simulation master linked with nothing of Superblock (run with an empty
 # environment), and the tests that drive exported FMUs with it against `superblock run`.
 add_executable(export_driver export_driver.cpp)
