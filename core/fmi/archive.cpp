@@ -4,8 +4,10 @@
 #include "superblock/fmi/archive.hpp"
 
 #include <cerrno>
+#include <chrono>
 #include <cstdlib>
 #include <cstring>
+#include <map>
 #include <mutex>
 
 #include <fcntl.h>
@@ -100,8 +102,10 @@ std::string badName(const std::string& name) {
 struct Entry {
   std::string name;
   std::uint64_t size = 0;
+  std::uint32_t crc = 0;
   bool dir = false;
   bool executable = false;
+  bool repeated = false;  // the same name, size and CRC as an earlier entry: not unpacked again
 };
 
 // The entries of an open archive, every one checked; nothing is written yet.
@@ -112,6 +116,7 @@ std::vector<Entry> checkedEntries(zip_t* za, const fs::path& fmu, const ArchiveL
     fail(fmu, "the archive has " + std::to_string(n) + " entries, more than the limit " + std::to_string(limits.max_entries));
   std::vector<Entry> entries;
   entries.reserve(static_cast<std::size_t>(n));
+  std::map<std::string, std::size_t> seen;
   std::uint64_t total = 0;
   for (zip_int64_t i = 0; i < n; ++i) {
     zip_stat_t st;
@@ -133,6 +138,17 @@ std::vector<Entry> checkedEntries(zip_t* za, const fs::path& fmu, const ArchiveL
     e.dir = e.name.back() == '/';
     if (!(st.valid & ZIP_STAT_SIZE)) fail(fmu, "archive entry '" + e.name + "' has no size");
     e.size = st.size;
+    e.crc = (st.valid & ZIP_STAT_CRC) ? st.crc : 0;
+    // Some packers (the Reference FMUs' among them) write an entry twice; the same bytes twice are
+    // one file, different ones are refused rather than one chosen.
+    if (const auto [it, fresh] = seen.emplace(e.name, entries.size()); !fresh) {
+      const Entry& first = entries[it->second];
+      if (first.dir != e.dir || first.size != e.size || first.crc != e.crc)
+        fail(fmu, "the archive has two different entries named '" + e.name + "'");
+      e.repeated = true;
+      entries.push_back(std::move(e));
+      continue;
+    }
     if (e.size > limits.max_total_bytes || total + e.size > limits.max_total_bytes)
       fail(fmu, "the archive's entries hold more than " + std::to_string(limits.max_total_bytes) +
                     " bytes uncompressed (the limit) at entry '" + e.name + "'");
@@ -186,6 +202,7 @@ void unpack(zip_t* za, const std::vector<Entry>& entries, const fs::path& root, 
   std::vector<char> buffer(1 << 16);
   for (std::size_t i = 0; i < entries.size(); ++i) {
     const Entry& e = entries[i];
+    if (e.repeated) continue;
     makeParents(root, e.name, fmu);
     if (e.dir) continue;
     const fs::path target = root / e.name;
@@ -244,6 +261,37 @@ std::string readCachedDescription(const fs::path& dir, const fs::path& fmu, cons
   return data;
 }
 
+// Unpacked FMUs not opened for this long are deleted when another one is unpacked; opening one
+// renews its time. Temporary folders of unpackings that died are deleted after a day.
+constexpr std::chrono::hours kUnusedFor{24 * 30};
+constexpr std::chrono::hours kAbandonedAfter{24};
+
+bool isKey(const std::string& name) {
+  if (name.size() != 64) return false;
+  for (char c : name)
+    if (!((c >= '0' && c <= '9') || (c >= 'a' && c <= 'f'))) return false;
+  return true;
+}
+
+// Best effort: another process may delete the same folders, and what cannot be deleted is left.
+void forgetUnused(const fs::path& root) {
+  const auto now = fs::file_time_type::clock::now();
+  std::error_code ec;
+  for (fs::directory_iterator it(root, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    const bool key = isKey(name), temporary = name.rfind(".unpack-", 0) == 0;
+    if (!key && !temporary) continue;
+    std::error_code age_ec;
+    const auto used = fs::last_write_time(it->path(), age_ec);
+    if (age_ec || now - used <= (key ? kUnusedFor : kAbandonedAfter)) continue;
+    if (!it->is_directory(age_ec) || it->is_symlink(age_ec)) continue;
+    fs::remove_all(it->path(), age_ec);
+  }
+}
+
+// Renews the time of an unpacked folder that is opened again (forgetUnused keeps it).
+void touch(const fs::path& dir) { ::utimensat(AT_FDCWD, dir.c_str(), nullptr, AT_SYMLINK_NOFOLLOW); }
+
 }  // namespace
 
 fs::path UnpackedFmu::binary(const Interface& which) const {
@@ -301,6 +349,7 @@ UnpackedFmu openFmu(const fs::path& fmu, const ArchiveLimits& limits) {
   struct stat cached;
   if (::lstat(final_dir.c_str(), &cached) == 0) {
     if (const std::string why = cache::whyNotPrivateDir(final_dir); why.empty()) {
+      touch(final_dir);
       result.dir = final_dir;
       result.description = parseModelDescription(readCachedDescription(final_dir, fmu, limits), origin);
       return result;
@@ -340,6 +389,7 @@ UnpackedFmu openFmu(const fs::path& fmu, const ArchiveLimits& limits) {
     fail(fmu, "modelDescription.xml is larger than the limit of " + std::to_string(limits.max_model_description_bytes) + " bytes");
   result.description = parseModelDescription(readEntry(archive.za, md_index, entries[md_index], fmu), origin);
 
+  forgetUnused(root);
   std::string tmp = (root / (".unpack-" + result.sha256.substr(0, 16) + "-XXXXXX")).string();
   if (!::mkdtemp(tmp.data()))
     fail(fmu, "cannot create a folder in the FMU cache " + root.string() + ": " + std::strerror(errno));

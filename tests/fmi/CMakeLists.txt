@@ -2,9 +2,6 @@
 # superblock_use_reference_fmus), then the tests.
 add_subdirectory(fmus)
 
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(SB_TEST_LIBZIP REQUIRED IMPORTED_TARGET libzip)
-
 # The own test FMUs through a dlopen driver (no Superblock code under test: the FMI headers only).
 superblock_add_test(test_testfmu SOURCES test_testfmu.cpp LIBS PkgConfig::SB_TEST_LIBZIP ${CMAKE_DL_LIBS})
 superblock_use_test_fmus(test_testfmu)
@@ -14,11 +11,22 @@ superblock_use_test_fmus(test_testfmu)
 superblock_add_test(test_fmi_core
   SOURCES test_model_description.cpp test_archive.cpp
   LIBS superblock_fmi PkgConfig::SB_TEST_LIBZIP)
+superblock_use_test_fmus(test_fmi_core)
+superblock_use_reference_fmus(test_fmi_core)
 
 # superblock fmu info on the test FMU and (when present) a Reference FMU.
 superblock_add_test(test_fmu_info SOURCES test_fmu_info.cpp PLUGINS superblock)
 superblock_use_test_fmus(test_fmu_info)
 superblock_use_reference_fmus(test_fmu_info)
+
+# The test FMUs' model descriptions against their binaries (through openFmu), and the Reference
+# FMUs as co-simulation against their <Model>_out.csv (skipped when ../shared/reference-fmus is absent).
+superblock_add_test(test_testfmu_open SOURCES test_testfmu_open.cpp LIBS superblock_fmi ${CMAKE_DL_LIBS})
+superblock_use_test_fmus(test_testfmu_open)
+superblock_use_reference_fmus(test_testfmu_open)
+
+# The FMU block (plugins/fmi).
+include(fmu_block_tests.cmake)
 
 # export-fmu: a co-simulation master linked with nothing of Superblock (run with an empty
 # environment), and the tests that drive exported FMUs with it against `superblock run`.
