@@ -6,6 +6,7 @@
 
 #include <cstring>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -24,12 +25,22 @@ constexpr int kSteps = 40;      // to t_final = 2 s
 
 std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
 
-// The FMU of plant.json, exported once per FMI version and `set` for the test run.
-fs::path exportPlant(int fmi, const std::string& name, const std::string& extra = "") {
-  const fs::path dir = sbtest::scratchDir("export_" + name);
+// The FMU of plant.json per FMI version, exported once for all the tests (ctest runs each in its
+// own process: the file is kept and exported again when older than the CLI, the runtime or the
+// diagram). An export zips some 130 MB of libraries: seconds.
+fs::path exportPlant(int fmi) {
+  const std::string name = "plant" + std::to_string(fmi);
+  const fs::path dir = fs::path(SUPERBLOCK_BINARY_DIR) / "tests/fmi/exported";
   const fs::path fmu = dir / (name + ".fmu");
+  std::error_code ec;
+  const auto time = [&](const fs::path& p) { return fs::last_write_time(p, ec); };
+  const fs::path runtime = fs::path(SUPERBLOCK_BINARY_DIR) / "lib/libsuperblock_fmu_runtime.so";
+  if (fs::exists(fmu) && time(fmu) > time(SUPERBLOCK_CLI) && time(fmu) > time(runtime) &&
+      time(fmu) > time(kData / "plant.json"))
+    return fmu;
+  fs::create_directories(dir);
   const sbtest::Outcome o = sbtest::superblock("export-fmu " + q(kData / "plant.json") + " --out " + q(fmu) +
-                                               " --fmi " + std::to_string(fmi) + " " + extra);
+                                               " --fmi " + std::to_string(fmi) + " --quiet");
   EXPECT_EQ(o.exit_code, 0) << o.output;
   return fmu;
 }
@@ -113,7 +124,7 @@ void expectSameAsRun(int fmi, const std::string& set_k) {
   for (int c : out_cols) ASSERT_GE(c, 0);
   ASSERT_EQ(csv.rows.size(), 201u);
 
-  const fs::path fmu = exportPlant(fmi, "plant" + std::to_string(fmi));
+  const fs::path fmu = exportPlant(fmi);
   const superblock::fmi::UnpackedFmu u = superblock::fmi::openFmu(fmu);
   std::string plan = header(u, fmi) + ports(u.description, fmi);
   if (!set_k.empty()) plan += "param " + std::to_string(vrOf(u.description, "k")) + " " + set_k + "\n";
@@ -167,12 +178,12 @@ TEST(ExportFmu, Fmi2OutputsAreTheRunsBitForBit) { expectSameAsRun(2, ""); }
 TEST(ExportFmu, Fmi3ParameterIsTheRunsSet) { expectSameAsRun(3, "3.5"); }
 
 TEST(ExportFmu, ModelDescriptionListsPortsAndParameters) {
-  const superblock::fmi::UnpackedFmu u3 = superblock::fmi::openFmu(exportPlant(3, "md3"));
+  const superblock::fmi::UnpackedFmu u3 = superblock::fmi::openFmu(exportPlant(3));
   const ModelDescription& md = u3.description;
   EXPECT_EQ(md.version, superblock::fmi::Version::Fmi3);
   EXPECT_TRUE(md.co_simulation.present);
   EXPECT_FALSE(md.model_exchange.present);
-  EXPECT_EQ(md.co_simulation.model_identifier, "md3");
+  EXPECT_EQ(md.co_simulation.model_identifier, "plant3");
   ASSERT_TRUE(md.default_experiment.step_size && md.default_experiment.stop_time);
   EXPECT_EQ(*md.default_experiment.step_size, 0.01);
   EXPECT_EQ(*md.default_experiment.stop_time, 2.0);
@@ -192,7 +203,7 @@ TEST(ExportFmu, ModelDescriptionListsPortsAndParameters) {
   // The diagram travels in resources/.
   EXPECT_TRUE(fs::is_regular_file(u3.resources() / "diagram" / "plant.json"));
 
-  const superblock::fmi::UnpackedFmu u2 = superblock::fmi::openFmu(exportPlant(2, "md2"));
+  const superblock::fmi::UnpackedFmu u2 = superblock::fmi::openFmu(exportPlant(2));
   EXPECT_EQ(u2.description.version, superblock::fmi::Version::Fmi2);
   for (const char* name : {"r", "u[1]", "u[2]", "y", "w[1]", "w[2]", "tau", "k"})
     EXPECT_GE(u2.description.find(name), 0) << name;
@@ -202,7 +213,7 @@ TEST(ExportFmu, ModelDescriptionListsPortsAndParameters) {
 // A communication step that is not a multiple of the base step is an error status with a message.
 TEST(ExportFmu, StepNotAMultipleOfTheBaseStepIsAnError) {
   for (int fmi : {3, 2}) {
-    const superblock::fmi::UnpackedFmu u = superblock::fmi::openFmu(exportPlant(fmi, "bad" + std::to_string(fmi)));
+    const superblock::fmi::UnpackedFmu u = superblock::fmi::openFmu(exportPlant(fmi));
     const std::string plan = header(u, fmi) + ports(u.description, fmi) + "bad_step 0.033\nrow 0 0 0\n";
     const Driven d = drive(plan, "bad" + std::to_string(fmi));
     ASSERT_EQ(d.status.size(), 1u) << d.text;
