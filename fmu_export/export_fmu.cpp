@@ -211,7 +211,42 @@ struct FmiVar {
   int element = 0;         // FMI 2 scalars of a vector port: its element
   int port_width = 1;
   std::vector<double> start;
+  int port = -1;           // index into rootInports() / rootOutports()
 };
+
+// For each root Outport (in rootOutports() order), the root Inports (indices into rootInports())
+// its value depends on within the same instant: a path of feedthrough from one to the other.
+std::vector<std::vector<int>> directDependencies(const Model& m) {
+  const std::size_t nsig = m.signalList().size();
+  std::vector<std::vector<std::pair<int, int>>> readers(nsig);  // signal -> (block, input)
+  for (std::size_t b = 0; b < m.blocks().size(); ++b)
+    for (std::size_t i = 0; i < m.blocks()[b].inputs.size(); ++i)
+      readers[static_cast<std::size_t>(m.blocks()[b].inputs[i])].emplace_back(static_cast<int>(b), static_cast<int>(i));
+  std::vector<std::vector<int>> deps(m.rootOutports().size());
+  for (std::size_t k = 0; k < m.rootInports().size(); ++k) {
+    std::vector<char> reached(nsig, 0);
+    std::vector<int> todo = {m.blocks()[static_cast<std::size_t>(m.rootInports()[k])].outputs[0]};
+    reached[static_cast<std::size_t>(todo[0])] = 1;
+    while (!todo.empty()) {
+      const int sig = todo.back();
+      todo.pop_back();
+      for (const auto& [b, i] : readers[static_cast<std::size_t>(sig)]) {
+        const ModelBlock& mb = m.blocks()[static_cast<std::size_t>(b)];
+        for (std::size_t o = 0; o < mb.outputs.size(); ++o) {
+          const auto next = static_cast<std::size_t>(mb.outputs[o]);
+          if (reached[next] || !mb.block->feedthrough(i, static_cast<int>(o))) continue;
+          reached[next] = 1;
+          todo.push_back(mb.outputs[o]);
+        }
+      }
+    }
+    for (std::size_t j = 0; j < m.rootOutports().size(); ++j) {
+      const ModelBlock& out = m.blocks()[static_cast<std::size_t>(m.rootOutports()[j])];
+      if (reached[static_cast<std::size_t>(out.inputs[0])]) deps[j].push_back(static_cast<int>(k));
+    }
+  }
+  return deps;
+}
 
 }  // namespace
 
@@ -266,15 +301,18 @@ ExportReport exportFmu(const fs::path& diagram, const fs::path& out, const Regis
   std::vector<FmiVar> vars;
   if (v3) vars.push_back({"time", "independent", "simulation time", "s", "", 1, 0, 1, {}});
   const auto ports = [&](const std::vector<int>& blocks, bool input) {
-    for (int b : blocks) {
+    for (std::size_t pi = 0; pi < blocks.size(); ++pi) {
+      const int b = blocks[pi];
       const ModelBlock& mb = m->blocks()[static_cast<std::size_t>(b)];
       const ModelSignal& sig = m->signal(input ? mb.outputs[0] : mb.inputs[0]);
       const std::string causality = input ? "input" : "output";
       if (v3 || sig.width == 1) {
-        vars.push_back({mb.path, causality, "", "", mb.path, sig.width, 0, sig.width, std::vector<double>(sig.width, 0.0)});
+        vars.push_back({mb.path, causality, "", "", mb.path, sig.width, 0, sig.width, std::vector<double>(sig.width, 0.0),
+                        static_cast<int>(pi)});
       } else {
         for (int e = 0; e < sig.width; ++e)  // FMI 2: scalars name[1] .. name[n], as Modelica tools name them
-          vars.push_back({mb.path + "[" + std::to_string(e + 1) + "]", causality, "", "", mb.path, 1, e, sig.width, {0.0}});
+          vars.push_back({mb.path + "[" + std::to_string(e + 1) + "]", causality, "", "", mb.path, 1, e, sig.width, {0.0},
+                          static_cast<int>(pi)});
       }
       (input ? report.inputs : report.outputs).push_back(mb.path);
     }
@@ -338,6 +376,7 @@ ExportReport exportFmu(const fs::path& diagram, const fs::path& out, const Regis
   };
 
   const std::string token = newToken();
+  const std::vector<std::vector<int>> deps = directDependencies(*m);
   const double h = m->baseStep();
   const double t_final = static_cast<double>(m->finalTick()) * h;
   std::set<std::string> units;
@@ -404,6 +443,18 @@ ExportReport exportFmu(const fs::path& diagram, const fs::path& out, const Regis
       w.writeEndElement();
     }
     w.writeEndElement();
+    // Dependencies: the inputs an output depends on within the instant (structural feedthrough);
+    // an importer breaks algebraic loops at the others.
+    const auto dependencies = [&](const FmiVar& out) {
+      std::string list;
+      for (std::size_t vr = 0; vr < vars.size(); ++vr) {
+        if (vars[vr].causality != "input") continue;
+        const auto& d = deps[static_cast<std::size_t>(out.port)];
+        if (std::find(d.begin(), d.end(), vars[vr].port) == d.end()) continue;
+        list += (list.empty() ? "" : " ") + std::to_string(v3 ? vr : vr + 1);
+      }
+      return list;
+    };
     w.writeStartElement("ModelStructure");
     if (v3) {
       for (const char* kind : {"Output", "InitialUnknown"})
@@ -411,6 +462,7 @@ ExportReport exportFmu(const fs::path& diagram, const fs::path& out, const Regis
           if (vars[vr].causality == "output") {
             w.writeStartElement(kind);
             w.writeAttribute("valueReference", q(std::to_string(vr)));
+            w.writeAttribute("dependencies", q(dependencies(vars[vr])));
             w.writeEndElement();
           }
     } else {
@@ -420,6 +472,7 @@ ExportReport exportFmu(const fs::path& diagram, const fs::path& out, const Regis
           if (vars[vr].causality == "output") {
             w.writeStartElement("Unknown");
             w.writeAttribute("index", q(std::to_string(vr + 1)));  // 1-based, in ModelVariables order
+            w.writeAttribute("dependencies", q(dependencies(vars[vr])));
             w.writeEndElement();
           }
         w.writeEndElement();

@@ -279,6 +279,10 @@ class FmuBlock : public Block, public ChoosesSampleTime, public OncePerProcess, 
     if (opened_->kind != Kind::CoSimulation) return;
     // A step past the end is never seen (and an FMU may refuse to pass its stop time).
     if (ctx.t + comm_step_ > t_final_ + 1e-9 * std::max(1.0, std::abs(t_final_))) return;
+    // The inputs at t as they are now: output() may have run before the blocks that feed an input
+    // no output depends on (no feedthrough), and the step from t must see their values at t.
+    readInputs();
+    if (!in_set_.empty()) instance_->set(in_set_, in_values_.data());
     ++steps_;
     if (instance_->doStep(ctx.t, comm_step_)) requestStop();
   }

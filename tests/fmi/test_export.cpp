@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "cli_helpers.hpp"
 #include "superblock/fmi/archive.hpp"
 
@@ -199,7 +201,17 @@ TEST(ExportFmu, ModelDescriptionListsPortsAndParameters) {
   ASSERT_EQ(tau.start.size(), 1u);
   EXPECT_EQ(std::stod(tau.start[0]), 0.5);
   EXPECT_EQ(md.find("label"), -1) << "a string variable is not a parameter";
-  EXPECT_EQ(md.outputs.size(), 2u);
+  ASSERT_EQ(md.outputs.size(), 2u);
+  // Structural feedthrough: y (the lag's state) depends on no input, w = k u on u alone.
+  for (const superblock::fmi::Unknown& o : md.outputs) {
+    ASSERT_TRUE(o.dependencies.has_value());
+    const std::string& name = md.variables[o.variable].name;
+    if (name == "y") EXPECT_TRUE(o.dependencies->empty());
+    if (name == "w") {
+      ASSERT_EQ(o.dependencies->size(), 1u);
+      EXPECT_EQ(md.variables[o.dependencies->at(0)].name, "u");
+    }
+  }
   // The diagram travels in resources/.
   EXPECT_TRUE(fs::is_regular_file(u3.resources() / "diagram" / "plant.json"));
 
@@ -239,3 +251,53 @@ TEST(ExportFmu, CommandLineErrorsExitTwo) {
   EXPECT_NE(o.output.find("nope"), std::string::npos) << o.output;
   EXPECT_FALSE(fs::exists(dir / "x.fmu"));
 }
+
+// Exported and imported back: the FMU block (plugins/fmi) running the exported FMU at the
+// communication step gives the run's signals at every communication point, bit for bit.
+void expectRoundTrip(int fmi) {
+  SCOPED_TRACE("FMI " + std::to_string(fmi));
+  const fs::path ref = sbtest::scratchDir("roundtrip_ref" + std::to_string(fmi));
+  ASSERT_EQ(sbtest::superblock("run " + q(kData / "plant_run.json") + " --out " + q(ref) + " --quiet").exit_code, 0);
+  const fs::path dir = sbtest::scratchDir("roundtrip" + std::to_string(fmi));
+  const std::string fmu = exportPlant(fmi).string();
+  nlohmann::json d = nlohmann::json::parse(R"({
+    "format": "superblock/1", "name": "roundtrip",
+    "simulation": {"t_final": 2.0, "step": 0.01, "solver": "rk4"},
+    "blocks": [
+      {"id": "src_r", "type": "Sine", "params": {"amplitude": 1.0, "frequency": 3.0}, "sample_time": 0.05},
+      {"id": "src_u", "type": "Sine", "params": {"amplitude": [1.0, 0.5], "frequency": [5.0, 2.0], "bias": [0.25, -1.0]}, "sample_time": 0.05}
+    ],
+    "connections": [["src_r.y", "p.r"]],
+    "log": [{"signal": "p.y", "name": "y"}]})");
+  d["blocks"].push_back({{"id", "p"}, {"type", "FMU"}, {"params", {{"path", fmu}, {"interface", "cs"}, {"step", 0.05}, {"parameters", {{"k", 2.0}}}}}});
+  if (fmi == 3) {
+    d["connections"].push_back({"src_u.y", "p.u"});
+    d["log"].push_back({{"signal", "p.w"}, {"name", "w"}});
+  } else {  // FMI 2: u[1], u[2] are scalar ports u_1_, u_2_
+    d["blocks"].push_back({{"id", "split"}, {"type", "Demux"}, {"params", {{"widths", {1, 1}}}}});
+    d["connections"].push_back({"src_u.y", "split.u"});
+    d["connections"].push_back({"split.y1", "p.u_1_"});
+    d["connections"].push_back({"split.y2", "p.u_2_"});
+    d["log"].push_back({{"signal", "p.w_1_"}, {"name", "w[0]"}});
+    d["log"].push_back({{"signal", "p.w_2_"}, {"name", "w[1]"}});
+  }
+  sbtest::writeText(dir / "roundtrip.json", d.dump(2));
+  const sbtest::Outcome o = sbtest::superblock("run " + q(dir / "roundtrip.json") + " --out " + q(dir / "out") + " --quiet");
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  const sbtest::Csv a = sbtest::readCsv(ref / "signals.csv"), b = sbtest::readCsv(dir / "out" / "signals.csv");
+  ASSERT_EQ(a.rows.size(), b.rows.size());
+  int compared = 0;
+  for (const char* name : {"y", "w[0]", "w[1]"}) {
+    const int ca = a.column(name), cb = b.column(name);
+    ASSERT_GE(ca, 0) << name;
+    ASSERT_GE(cb, 0) << name << " in " << o.output;
+    for (std::size_t k = 0; k < a.rows.size(); k += 5) {
+      EXPECT_EQ(b.rows[k][static_cast<std::size_t>(cb)], a.rows[k][static_cast<std::size_t>(ca)]) << name << " at t = " << a.rows[k][0];
+      ++compared;
+    }
+  }
+  EXPECT_EQ(compared, 3 * 41);
+}
+
+TEST(ExportFmu, Fmi3RoundTripThroughTheFmuBlock) { expectRoundTrip(3); }
+TEST(ExportFmu, Fmi2RoundTripThroughTheFmuBlock) { expectRoundTrip(2); }
