@@ -34,6 +34,6 @@ add_executable(export_driver export_driver.cpp)
 target_include_directories(export_driver PRIVATE "${PROJECT_SOURCE_DIR}/core/include")
 target_link_libraries(export_driver PRIVATE ${CMAKE_DL_LIBS})
 superblock_add_test(test_export SOURCES test_export.cpp "${PROJECT_SOURCE_DIR}/tests/cli/cli_helpers.cpp"
-  LIBS superblock_fmi PLUGINS superblock superblock_std superblock_fmi_plugin export_driver superblock_fmu_loader superblock_fmu_runtime)
+  LIBS superblock_fmi PLUGINS superblock superblock_std superblock_aero superblock_adaptive superblock_fmi_plugin export_driver superblock_fmu_loader superblock_fmu_runtime)
 target_include_directories(test_export PRIVATE "${PROJECT_SOURCE_DIR}/tests/cli")
 target_compile_definitions(test_export PRIVATE EXPORT_DRIVER="$<TARGET_FILE:export_driver>")

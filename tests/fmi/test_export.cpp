@@ -4,6 +4,8 @@
 // plant_run.json, where the same diagram is fed by sources sampled at the communication step.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -30,22 +32,22 @@ std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
 // The FMU of plant.json per FMI version, exported once for all the tests (ctest runs each in its
 // own process: the file is kept and exported again when older than the CLI, the runtime or the
 // diagram). An export zips some 130 MB of libraries: seconds.
-fs::path exportPlant(int fmi) {
-  const std::string name = "plant" + std::to_string(fmi);
+fs::path exportDiagram(const std::string& diagram, const std::string& name, int fmi) {
   const fs::path dir = fs::path(SUPERBLOCK_BINARY_DIR) / "tests/fmi/exported";
   const fs::path fmu = dir / (name + ".fmu");
   std::error_code ec;
   const auto time = [&](const fs::path& p) { return fs::last_write_time(p, ec); };
   const fs::path runtime = fs::path(SUPERBLOCK_BINARY_DIR) / "lib/libsuperblock_fmu_runtime.so";
   if (fs::exists(fmu) && time(fmu) > time(SUPERBLOCK_CLI) && time(fmu) > time(runtime) &&
-      time(fmu) > time(kData / "plant.json"))
+      time(fmu) > time(kData / diagram))
     return fmu;
   fs::create_directories(dir);
-  const sbtest::Outcome o = sbtest::superblock("export-fmu " + q(kData / "plant.json") + " --out " + q(fmu) +
+  const sbtest::Outcome o = sbtest::superblock("export-fmu " + q(kData / diagram) + " --out " + q(fmu) +
                                                " --fmi " + std::to_string(fmi) + " --quiet");
   EXPECT_EQ(o.exit_code, 0) << o.output;
   return fmu;
 }
+fs::path exportPlant(int fmi) { return exportDiagram("plant.json", "plant" + std::to_string(fmi), fmi); }
 
 struct Driven {
   std::vector<std::vector<double>> out;  // per communication point: t, then the outputs
@@ -301,3 +303,67 @@ void expectRoundTrip(int fmi) {
 
 TEST(ExportFmu, Fmi3RoundTripThroughTheFmuBlock) { expectRoundTrip(3); }
 TEST(ExportFmu, Fmi2RoundTripThroughTheFmuBlock) { expectRoundTrip(2); }
+
+// The thesis A/C (tests/fmi/export/ac_export.json: diagrams/thesis/ac.json without the surface-rate
+// output) exported, and imported back in place of the A/C superblock of the closed loop. Its
+// outputs are held over each 1 ms communication step where the native loop's continuous sensor
+// filters see every rk4 stage: the responses agree to the stated tolerance, not bit for bit.
+struct Deviation {
+  double gamma = 0.0, q = 0.0;  // max |fmu - native| of the response, deg and deg/s
+};
+Deviation closedLoop(const std::string& set) {
+  const fs::path dir = sbtest::scratchDir("ac_loop" + set);
+  const fs::path thesis = fs::path(SUPERBLOCK_SOURCE_DIR) / "diagrams/thesis";
+  fs::copy(thesis, dir / "thesis", fs::copy_options::recursive);
+  std::ifstream in(thesis / "closed_loop.json");
+  nlohmann::json d = nlohmann::json::parse(in);
+  for (auto& b : d["blocks"])
+    if (b["id"] == "ac")
+      b = {{"id", "ac"}, {"type", "FMU"},
+           {"params", {{"path", exportDiagram("ac_export.json", "ac", 3).string()}, {"interface", "cs"},
+                       {"parameters", {{"change_time", "change_time"}, {"ramp_time", "ramp_time"}}}}}};
+  nlohmann::json logs = nlohmann::json::array();
+  for (const auto& l : d["log"])
+    if (l["signal"] != "ac.surface_rates") logs.push_back(l);
+  d["log"] = logs;
+  sbtest::writeText(dir / "thesis" / "closed_loop_fmu.json", d.dump(1));
+  const std::string extra = set.empty() ? "" : " --set " + set;
+  const sbtest::Outcome a = sbtest::superblock("run " + q(thesis / "closed_loop.json") + " --out " + q(dir / "native") + " --quiet" + extra);
+  const sbtest::Outcome b = sbtest::superblock("run " + q(dir / "thesis" / "closed_loop_fmu.json") + " --out " + q(dir / "fmu") + " --quiet" + extra);
+  EXPECT_EQ(a.exit_code, 0) << a.output;
+  EXPECT_EQ(b.exit_code, 0) << b.output;
+  const sbtest::Csv x = sbtest::readCsv(dir / "native" / "signals.csv"), y = sbtest::readCsv(dir / "fmu" / "signals.csv");
+  EXPECT_EQ(x.rows.size(), 1001u);
+  EXPECT_EQ(x.rows.size(), y.rows.size());
+  Deviation dev;
+  const int g1 = x.column("response[0]"), g2 = y.column("response[0]"), q1 = x.column("response[1]"), q2 = y.column("response[1]");
+  EXPECT_TRUE(g1 >= 0 && g2 >= 0 && q1 >= 0 && q2 >= 0);
+  if (g1 < 0 || g2 < 0 || q1 < 0 || q2 < 0) return {1e9, 1e9};
+  double peak = 0.0;
+  for (std::size_t k = 0; k < std::min(x.rows.size(), y.rows.size()); ++k) {
+    dev.gamma = std::max(dev.gamma, std::abs(x.rows[k][g1] - y.rows[k][g2]));
+    dev.q = std::max(dev.q, std::abs(x.rows[k][q1] - y.rows[k][q2]));
+    peak = std::max(peak, std::abs(x.rows[k][g1]));
+  }
+  EXPECT_GT(peak, 1.0) << "the manoeuvre moves the flight path by degrees";
+  // The model-following criterion of the thesis (P-INDX) holds with the FMU in the loop too.
+  const nlohmann::json run = sbtest::readJson(dir / "fmu" / "run.json");
+  EXPECT_EQ(run["metrics"]["pindx/pindx"]["met"], nlohmann::json::array({true, true})) << run["metrics"].dump();
+  EXPECT_EQ(run["metrics"]["ac"]["steps"], 10000) << "one doStep per 1 ms base step";
+  return dev;
+}
+
+// Fixed-gain law (adaptive = 0): measured 0.0016 deg and 0.011 deg/s (0.04 % and 0.2 % of the
+// responses' peaks); the bounds leave a factor of about 2.
+TEST(ExportFmu, ThesisAcReimportedFixedGainClosedLoop) {
+  const Deviation d = closedLoop("adaptive=0");
+  EXPECT_LT(d.gamma, 3e-3);
+  EXPECT_LT(d.q, 2e-2);
+}
+// Adaptive law (ADAPT2 identifies H from the responses and amplifies the difference): measured
+// 0.0019 deg and 0.025 deg/s.
+TEST(ExportFmu, ThesisAcReimportedAdaptiveClosedLoop) {
+  const Deviation d = closedLoop("");
+  EXPECT_LT(d.gamma, 4e-3);
+  EXPECT_LT(d.q, 5e-2);
+}
