@@ -53,3 +53,9 @@ target_compile_definitions(bench_sweep PRIVATE
   SUPERBLOCK_MPIRUN="${SUPERBLOCK_BENCH_MPIRUN}"
   SUPERBLOCK_MPI_BARE="${SUPERBLOCK_BENCH_MPI_BARE}"
   SUPERBLOCK_BENCH_OUT="${PROJECT_BINARY_DIR}/bench-results")
+
+# The thesis A/C exported as an FMU and imported back against the native closed loop (issue 18).
+superblock_add_bench(bench_fmu_roundtrip fmu_roundtrip.cpp)
+target_link_libraries(bench_fmu_roundtrip PRIVATE superblock_fmu_export)
+target_include_directories(bench_fmu_roundtrip PRIVATE "${PROJECT_SOURCE_DIR}/core")
+add_dependencies(bench_fmu_roundtrip superblock_fmi_plugin superblock_fmu_loader superblock_fmu_runtime)

@@ -17,7 +17,9 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -118,9 +120,10 @@ class Instance {
     if (log_) log_(s, message);
   }
 
-  // Start, stop: the experiment; the diagram is loaded and compiled here, with the parameters.
+  // Start, stop: the experiment; the diagram is loaded and compiled here, with the parameters
+  // (after a reset with the same parameters and stop time, the compiled model is run again).
   void enterInitialization(double start, bool stop_defined, double stop) {
-    if (model_) throw Error(ErrorCode::Usage, {}, "already initialized (reset first)");
+    if (sim_) throw Error(ErrorCode::Usage, {}, "already initialized (reset first)");
     if (start != 0.0)
       throw Error(ErrorCode::Usage, {}, "start time " + num(start) + " s: a Superblock FMU starts at t = 0");
     LoadOptions options;
@@ -131,8 +134,13 @@ class Instance {
       if (!(stop > 0.0)) throw Error(ErrorCode::Usage, {}, "stop time " + num(stop) + " s must be after the start");
       options.t_final = stop;
     }
-    diagram_ = std::make_unique<DiagramNode>(loadDiagram(resources_ / config_.at("diagram").get<std::string>(), registry_, options));
-    model_ = compile(*diagram_, registry_);
+    if (!model_ || options.set != compiled_set_ || options.t_final != compiled_t_final_) {
+      model_.reset();
+      diagram_ = std::make_unique<DiagramNode>(loadDiagram(resources_ / config_.at("diagram").get<std::string>(), registry_, options));
+      model_ = compile(*diagram_, registry_);
+      compiled_set_ = options.set;
+      compiled_t_final_ = options.t_final;
+    }
     if (model_->baseStep() != step_)
       throw Error(ErrorCode::Usage, {}, "the parameters changed the base step from " + num(step_) + " s to " +
                                             num(model_->baseStep()) + " s");
@@ -157,7 +165,7 @@ class Instance {
   }
 
   void exitInitialization() {
-    if (!model_) throw Error(ErrorCode::Usage, {}, "exit initialization mode before entering it");
+    if (!sim_) throw Error(ErrorCode::Usage, {}, "exit initialization mode before entering it");
     stepping_ = true;
   }
 
@@ -169,7 +177,7 @@ class Instance {
       const Var& v = var(vr[i]);
       if (k + static_cast<std::size_t>(v.width) > n) throw Error(ErrorCode::Usage, {}, "more values than nValues");
       if (v.kind == Var::Kind::Output && !outputs_read) {
-        if (!model_) throw Error(ErrorCode::Usage, {}, "outputs are known after entering initialization mode");
+        if (!sim_) throw Error(ErrorCode::Usage, {}, "outputs are known after entering initialization mode");
         outputs();
         outputs_read = true;
       }
@@ -189,7 +197,7 @@ class Instance {
     for (std::size_t i = 0; i < nvr; ++i) {
       Var& v = var(vr[i]);
       if (k + static_cast<std::size_t>(v.width) > n) throw Error(ErrorCode::Usage, {}, "fewer values than the variables take");
-      if (v.kind == Var::Kind::Parameter && model_)
+      if (v.kind == Var::Kind::Parameter && sim_)
         throw Error(ErrorCode::Usage, {}, "parameter '" + v.name + "' is fixed: set it before entering initialization mode");
       if (v.kind != Var::Kind::Parameter && v.kind != Var::Kind::Input)
         throw Error(ErrorCode::Usage, {}, "'" + v.name + "' is not an input or parameter");
@@ -201,7 +209,7 @@ class Instance {
       if (v.kind == Var::Kind::Input) inputs_changed_ = true;
     }
     if (k != n) throw Error(ErrorCode::Usage, {}, "nValues " + std::to_string(n) + " is not the " + std::to_string(k) + " values of these variables");
-    if (model_) writeInputs();
+    if (sim_) writeInputs();
   }
 
   // Returns false when the run stopped (a block's StopSimulation): terminateSimulation.
@@ -238,9 +246,7 @@ class Instance {
   }
 
   void reset() {
-    sim_.reset();
-    model_.reset();
-    diagram_.reset();
+    sim_.reset();  // the compiled model is kept for the next initialization
     vars_ = start_values_;
     stepping_ = false;
     fresh_ = false;
@@ -291,6 +297,8 @@ class Instance {
   Registry registry_;
   std::unique_ptr<DiagramNode> diagram_;
   std::unique_ptr<Model> model_;
+  std::map<std::string, std::string> compiled_set_;
+  std::optional<double> compiled_t_final_;
   std::unique_ptr<Simulation> sim_;
   bool stepping_ = false;
   bool fresh_ = false;           // the outputs of the present communication point are computed
