@@ -3,8 +3,12 @@
 #include <dlfcn.h>
 #include <elf.h>
 #include <link.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstring>
 #include <optional>
 #include <cstdio>
@@ -95,6 +99,21 @@ std::vector<std::string> neededOf(const fs::path& file) {
     const char* s = b.data() + off + n;
     out.emplace_back(s, strnlen(s, static_cast<std::size_t>(strsz - n)));
   }
+  return out;
+}
+
+// `file` without its debug sections, written to `out` by objcopy (binutils) when it is on PATH: a
+// build's libraries carry ten times their code in DWARF. Otherwise, or when objcopy fails, `file`.
+fs::path withoutDebugInfo(const fs::path& file, const fs::path& out) {
+  std::string a0 = "objcopy", a1 = "--strip-debug", a2 = file.string(), a3 = out.string();
+  char* argv[] = {a0.data(), a1.data(), a2.data(), a3.data(), nullptr};
+  pid_t pid = 0;
+  if (posix_spawnp(&pid, "objcopy", nullptr, nullptr, argv, ::environ) != 0) return file;
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  std::error_code ec;
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || !fs::is_regular_file(out, ec)) return file;
   return out;
 }
 
@@ -512,14 +531,16 @@ ExportReport exportFmu(const fs::path& diagram, const fs::path& out, const Regis
   const std::string bin = "binaries/" + platform + "/";
   entries.emplace_back(bin + id + ".so", loader);
   entries.emplace_back(bin + id + "/manifest.txt", writeText("manifest.txt", manifest));
+  fs::create_directories(tmp / "strip" / "plugins");
+  const auto lean = [&](const fs::path& file, const std::string& name) { return withoutDebugInfo(file, tmp / "strip" / name); };
   for (const auto& [name, file] : libs) {
-    entries.emplace_back(bin + id + "/" + name, file);
+    entries.emplace_back(bin + id + "/" + name, lean(file, name));
     report.libraries.push_back(name);
   }
-  entries.emplace_back(bin + id + "/" + runtime.filename().string(), runtime);
+  entries.emplace_back(bin + id + "/" + runtime.filename().string(), lean(runtime, runtime.filename().string()));
   report.libraries.push_back(runtime.filename().string());
   for (const fs::path& p : plugin_files) {
-    entries.emplace_back(bin + id + "/plugins/" + p.filename().string(), p);
+    entries.emplace_back(bin + id + "/plugins/" + p.filename().string(), lean(p, "plugins/" + p.filename().string()));
     report.plugins.push_back(p.filename().string());
   }
   fmi::writeZip(out, entries);
