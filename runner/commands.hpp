@@ -20,6 +20,7 @@ int schemaCommand(const QStringList& args);
 int drawCommand(const QStringList& args);
 int fmtCommand(const QStringList& args);
 int fmuCommand(const QStringList& args);
+int exportFmuCommand(const QStringList& args);
 
 // Options shared by linearize and analyze: --at, --block, --inputs, --outputs, --delta, --json.
 void addLinearizeOptions(QCommandLineParser& parser);

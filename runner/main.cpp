@@ -27,6 +27,7 @@ const char* kUsage =
     "  draw DIAGRAM       the diagram as Graphviz DOT, or SVG with --out FILE.svg\n"
     "  fmt DIAGRAM...     canonical key order and layout (--check, --in-place)\n"
     "  fmu info FILE.fmu  what an FMU declares: interfaces, variables, port names (--json)\n"
+    "  export-fmu DIAGRAM the diagram as a co-simulation FMU (FMI 3 or 2): --out NAME.fmu\n"
     "\n"
     "Run 'superblock <command> --help' for the options of a command.\n"
     "Exit codes: 0 done, 1 the run failed, 2 invalid input.\n";
@@ -65,6 +66,7 @@ int main(int argc, char** argv) {
       {"draw", superblock::cli::drawCommand},
       {"fmt", superblock::cli::fmtCommand},
       {"fmu", superblock::cli::fmuCommand},
+      {"export-fmu", superblock::cli::exportFmuCommand},
   };
   const auto it = commands.find(command);
   if (it == commands.end()) {
