@@ -196,8 +196,7 @@ int sweepCommand(const QStringList& args) {
         nlohmann::json m = sweep::manifest(spec, layout, registry, command_line, threads, at.size);
         m["isolate"] = isolated;
         m["case_timeout"] = timeout ? nlohmann::json(*timeout) : nlohmann::json(nullptr);
-        output::writeFileReplacing(out / "manifest.json", m.dump(2) + "
-");
+        output::writeFileReplacing(out / "manifest.json", m.dump(2) + "\n");
       }
       if (session) session->broadcast(first);
       dealer = std::make_unique<sweep::CaseDealer>(first, total, at.rank, at.size);
