@@ -28,7 +28,8 @@ class Demux final : public Block, public NoUpdate {
   }
 
   void inferWidths(Widths& w) override {
-    int total = 0, unknown = -1;
+    long total = 0;  // widths are <= limits::kMaxWidth each, the sum is checked before it is an int
+    int unknown = -1;
     const bool settled = rounds_.settled();
     for (int k = 0; k < w.numOutputs(); ++k) {
       if (widths_[k] > 0) {
@@ -41,13 +42,16 @@ class Demux final : public Block, public NoUpdate {
         unknown = k;
       }
     }
+    if (total > limits::kMaxWidth)
+      widthError(where(), "the widths of y1..yn add up to " + std::to_string(total) + ", above the limit of " +
+                              std::to_string(limits::kMaxWidth) + " elements of one signal");
     if (unknown < 0) {
-      requireIn(w, 0, total, where(), "u", "the widths of y1..yn add up to " + std::to_string(total), settled);
+      requireIn(w, 0, static_cast<int>(total), where(), "u", "the widths of y1..yn add up to " + std::to_string(total), settled);
     } else if (w.in(0) >= 0) {
       if (w.in(0) <= total)
         widthError(where(), "input 'u' has width " + std::to_string(w.in(0)) + " but the given widths already take " +
                                 std::to_string(total) + " elements, leaving none for 'y" + std::to_string(unknown + 1) + "'");
-      w.setOut(unknown, w.in(0) - total);
+      w.setOut(unknown, w.in(0) - static_cast<int>(total));
     }
   }
 

@@ -1,6 +1,7 @@
 // MatrixMultiply: y = A x, A = u1 (rows x n, row-major), x = u2 (n).
 #include "kernels/math_functions.hpp"
 #include "law_block.hpp"
+#include "superblock/host/limits.hpp"
 
 namespace superblock::stdblocks {
 namespace {
@@ -21,8 +22,14 @@ class MatrixMultiply final : public LawBlock<MatrixMultiply>, public Memoryless 
         .example(R"({"id": "gain_schedule", "params": {"rows": 2}})");
   }
 
+  void setup(const Params& p) {
+    if (rows_ > limits::kMaxWidth)
+      p.fail("rows", "rows is " + std::to_string(rows_) + ", above the limit of " + std::to_string(limits::kMaxWidth) +
+                         " elements of one signal");
+  }
+
   void inferWidths(Widths& w) override {
-    const int rows = static_cast<int>(rows_);
+    const int rows = static_cast<int>(rows_);  // <= limits::kMaxWidth (setup)
     requireOut(w, 0, rows, where(), "y", "rows is " + std::to_string(rows));
     if (w.in(0) >= 0 && w.in(0) % rows != 0)
       widthError(where(), "input 'u1' has width " + std::to_string(w.in(0)) + ", not a multiple of rows = " +
@@ -31,9 +38,14 @@ class MatrixMultiply final : public LawBlock<MatrixMultiply>, public Memoryless 
       requireIn(w, 1, w.in(0) / rows, where(), "u2",
                 "u1 has width " + std::to_string(w.in(0)) + " = " + std::to_string(rows) + " rows x " +
                     std::to_string(w.in(0) / rows) + " columns");
-    else if (w.in(1) >= 0)
+    else if (w.in(1) >= 0) {
+      if (static_cast<long>(rows) * w.in(1) > limits::kMaxWidth)
+        widthError(where(), "u1 would have width " + std::to_string(rows) + " x " + std::to_string(w.in(1)) +
+                                ", above the limit of " + std::to_string(limits::kMaxWidth) + " elements of one signal",
+                   0);
       requireIn(w, 0, rows * w.in(1), where(), "u1",
                 "u2 has width " + std::to_string(w.in(1)) + " and rows is " + std::to_string(rows));
+    }
   }
 
   void initialize(const InitContext&) override { n_ = inputWidth(1); }

@@ -2,6 +2,7 @@
 #include <cstdint>
 #include <cstring>
 
+#include "superblock/host/limits.hpp"
 #include "superblock/sdk.hpp"
 
 namespace superblock::stdblocks {
@@ -27,6 +28,9 @@ class Merge final : public Block, public NoUpdate, public ReadsWriteStamps {
 
   void setup(const Params& p) {
     if (initial_.size() == 0) p.fail("initial", "initial is empty; give a scalar or one value per element");
+    if (count_ > limits::kMaxPorts)
+      p.fail("inputs", "inputs is " + std::to_string(count_) + ", above the limit of " +
+                           std::to_string(limits::kMaxPorts) + " ports of one block");
     stamp_.assign(static_cast<std::size_t>(count_), nullptr);
   }
 

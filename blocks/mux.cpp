@@ -24,7 +24,8 @@ class Mux final : public Block, public NoUpdate {
   void setup(const Params& p) { widths_ = portWidths(widths_in_, p); }
 
   void inferWidths(Widths& w) override {
-    int total = 0, unknown = -1, n_unknown = 0;
+    long total = 0;  // widths are <= limits::kMaxWidth each, the sum is checked before it is an int
+    int unknown = -1, n_unknown = 0;
     const bool settled = rounds_.settled();
     for (int k = 0; k < w.numInputs(); ++k) {
       if (widths_[k] > 0)
@@ -38,12 +39,15 @@ class Mux final : public Block, public NoUpdate {
       }
     }
     const std::string why = "y is the concatenation of the inputs";
-    if (n_unknown == 0) requireOut(w, 0, total, where(), "y", why);
+    if (total > limits::kMaxWidth)
+      widthError(where(), "output 'y' would have " + std::to_string(total) + " elements, above the limit of " +
+                              std::to_string(limits::kMaxWidth) + " elements of one signal");
+    if (n_unknown == 0) requireOut(w, 0, static_cast<int>(total), where(), "y", why);
     else if (n_unknown == 1 && w.out(0) >= 0) {
       if (w.out(0) <= total)
         widthError(where(), "output 'y' has width " + std::to_string(w.out(0)) + " but the known inputs already have " +
                                 std::to_string(total) + " elements, leaving none for 'u" + std::to_string(unknown + 1) + "'");
-      w.setIn(unknown, w.out(0) - total);
+      w.setIn(unknown, w.out(0) - static_cast<int>(total));
     }
   }
 

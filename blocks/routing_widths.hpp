@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "superblock/host/limits.hpp"
 #include "superblock/sdk.hpp"
 
 namespace superblock::stdblocks {
@@ -16,6 +17,9 @@ inline std::vector<int> portWidths(const Eigen::VectorXd& v, const Params& p) {
     if (!(x == std::round(x)) || !(x >= 1 || x == -1))
       p.fail("widths", "widths[" + std::to_string(i) + "] is " + num(x) +
                            "; each width is a positive integer, or -1 to infer it");
+    if (x > static_cast<double>(limits::kMaxWidth))
+      p.fail("widths", "widths[" + std::to_string(i) + "] is " + num(x) + ", above the limit of " +
+                           std::to_string(limits::kMaxWidth) + " elements of one signal");
     out.push_back(static_cast<int>(x));
   }
   if (out.empty()) p.fail("widths", "widths is empty; give one width per port");

@@ -1,5 +1,6 @@
 // Finite-difference linearization of a compiled Model (see superblock/analysis/linearize.hpp).
 #include "superblock/host/analysis/linearize.hpp"
+#include "superblock/host/limits.hpp"
 #include "superblock/sdk/internal_state.hpp"
 
 #include <algorithm>
@@ -85,6 +86,12 @@ class Linearizer {
       : diagram_(d), m_(m), opt_(o), h_(m.baseStep()) {
     if (!(o.at >= 0.0) || !std::isfinite(o.at))
       throw Error(ErrorCode::Usage, {}, "--at expects a time >= 0 s");
+    // Every perturbation simulates the --at ticks again: bounded, and llround of a huge value is undefined.
+    if (o.at / h_ > static_cast<double>(limits::kMaxPeriodTicks))
+      throw Error(ErrorCode::Usage, {},
+                  "--at " + num(o.at) + " s is " + num(o.at / h_) + " base steps of " + num(h_) +
+                      " s, above the limit of " + std::to_string(limits::kMaxPeriodTicks) +
+                      " base steps that a linearization simulates per perturbation");
     n0_ = std::llround(o.at / h_);
     if (std::abs(static_cast<double>(n0_) * h_ - o.at) > 1e-9 * h_)
       throw Error(ErrorCode::Usage, {},
@@ -229,6 +236,10 @@ class Linearizer {
     std::int64_t frame = 0;
     for (const ModelBlock& b : m_.blocks())
       if (b.sample_time.isDiscrete()) frame = std::max(frame, b.period_ticks);
+    if (frame > limits::kMaxPeriodTicks)  // compile() refuses such periods; a guard for other models
+      throw Error(ErrorCode::SampleTime, {},
+                  "the linearization frame is " + std::to_string(frame) + " base steps, above the limit of " +
+                      std::to_string(limits::kMaxPeriodTicks));
     for (const ModelBlock& b : m_.blocks()) {
       if (!b.sample_time.isDiscrete()) continue;
       if (frame % b.period_ticks != 0)

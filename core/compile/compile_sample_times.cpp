@@ -8,6 +8,7 @@
 
 #include "compile/compile_internal.hpp"
 #include "load/simulation.hpp"
+#include "superblock/host/limits.hpp"
 
 namespace superblock {
 
@@ -109,6 +110,10 @@ void Compiler::resolveSampleTimes() {
         const std::optional<double> k = detail::stepsOf(v, h);
         if (!k || (period && *k < 1.0))
           throw Error(ErrorCode::SampleTime, st ? st_where : n.where, detail::notOnStepGrid(name, h, false));
+        if (*k > static_cast<double>(limits::kMaxPeriodTicks))
+          throw Error(ErrorCode::SampleTime, st ? st_where : n.where,
+                      name + " is " + num(*k) + " base steps of " + num(h) + " s, above the limit of " +
+                          std::to_string(limits::kMaxPeriodTicks) + " base steps");
         return static_cast<std::int64_t>(*k);
       };
       period_ticks_[f] = ticks(r.period, "", true);

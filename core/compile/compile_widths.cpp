@@ -2,6 +2,7 @@
 // across every connection and every Inport/Outport alias, repeated until nothing changes; then
 // every executing port must be known.
 #include "compile/compile_internal.hpp"
+#include "superblock/host/limits.hpp"
 
 #include <algorithm>
 #include <deque>
@@ -97,6 +98,17 @@ void Compiler::inferWidths() {
           throw Error(ErrorCode::Plugin, n.where,
                       "block type '" + n.src->type + "' (plugin '" +
                           registry_.pluginOf(n.src->type) + "') failed to infer widths: " + e.what());
+        }
+        // Before any storage of that width exists (a 10-byte width can ask for gigabytes).
+        for (int p = 0; p < n.numIn() + n.numOut(); ++p) {
+          const bool input = p < n.numIn();
+          const int width = input ? in[p] : out[p - n.numIn()];
+          if (width > limits::kMaxWidth)
+            throw Error(ErrorCode::Width, n.where,
+                        "block '" + n.path + "': " + (input ? "input '" : "output '") +
+                            (input ? n.in_names[p] : n.out_names[p - n.numIn()]) + "' would have width " +
+                            std::to_string(width) + ", above the limit of " + std::to_string(limits::kMaxWidth) +
+                            " elements of one signal");
         }
         for (int p = 0; p < n.numIn(); ++p) {
           InSlot& slot = in_slots_[n.in_base + p];

@@ -5,6 +5,7 @@
 #include "load/expression.hpp"
 #include "load/load_internal.hpp"
 #include "load/units.hpp"
+#include "superblock/host/limits.hpp"
 #include "superblock/host/registry.hpp"
 
 namespace superblock::detail {
@@ -23,8 +24,12 @@ void superBlock(Loading& load, const Json& b, const Json& params, const Source& 
   const Json& d = b["diagram"];
   const Location dwhere = withPointer(where, where.pointer + "/diagram");
 
+  if (load.depth >= limits::kMaxSuperblockDepth)
+    throw Error(ErrorCode::Include, where,
+                "SuperBlock '" + node.id + "' is nested " + std::to_string(load.depth + 1) +
+                    " levels deep; at most " + std::to_string(limits::kMaxSuperblockDepth) +
+                    " levels of SuperBlocks are allowed");
   Source sub;
-  Json loaded;  // the sub-diagram file's content
   const Json* sub_doc = &d;
   bool pushed = false;
   if (d.is_object()) {
@@ -32,8 +37,7 @@ void superBlock(Loading& load, const Json& b, const Json& params, const Source& 
   } else if (d.is_string()) {
     const Text t = evalText(d, env, src.dir, dwhere, "\"diagram\" of SuperBlock '" + node.id + "'");
     std::string file;
-    loaded = readSubDiagram(t, dwhere, node.path, load.chain, file);
-    sub_doc = &loaded;
+    sub_doc = &readSubDiagram(t, dwhere, node.path, load, file);
     sub = {file, std::filesystem::path(file).parent_path(), "", node.path};
     pushed = true;
   } else {
@@ -43,12 +47,14 @@ void superBlock(Loading& load, const Json& b, const Json& params, const Source& 
 
   Json resolved_params = Json::object();
   Json child_resolved;
+  ++load.depth;
   DiagramNode child = loadLevel(
       load, *sub_doc, sub,
       [&](const std::vector<VariableDef>& declared) {
         return superBlockOverrides(declared, params, env, src, node, resolved_params);
       },
       false, child_resolved);
+  --load.depth;
   if (pushed) load.chain.pop_back();
   resolved["params"] = std::move(resolved_params);
   resolved["diagram"] = std::move(child_resolved);
@@ -60,6 +66,11 @@ void superBlock(Loading& load, const Json& b, const Json& params, const Source& 
 BlockNode loadBlock(Loading& load, const Json& b, const std::string& rel, const Source& src, const Env& env,
                     std::map<std::string, std::string>& ids, Json& resolved) {
   Location where = src.at(rel);
+  if (++load.blocks > limits::kMaxBlocks)
+    throw Error(ErrorCode::Include, where,
+                "the diagram has more than " + std::to_string(limits::kMaxBlocks) +
+                    " blocks once every SuperBlock's sub-diagram is counted where it is used (the limit of "
+                    "one diagram); this block is one too many");
   if (!b.is_object())
     throw Error(ErrorCode::ParamKind, where,
                 "a block must be an object with \"id\" and \"type\", got " + jsonTypeName(b));

@@ -74,35 +74,37 @@ std::vector<std::vector<VariableDef>> resolveExtends(Json& doc, std::string& fil
   return levels;
 }
 
-Json readSubDiagram(const Text& written, const Location& where, const std::string& block_path,
-                    std::vector<ChainEntry>& chain, std::string& file) {
+const Json& readSubDiagram(const Text& written, const Location& where, const std::string& block_path,
+                           Loading& load, std::string& file) {
   file = resolvePath(written);
   const fs::path canonical = canonicalOf(file);
-  for (const auto& c : chain)
+  for (const auto& c : load.chain)
     if (c.canonical == canonical) {
       std::string list;
-      for (const auto& e : chain) list += e.display + " -> ";
+      for (const auto& e : load.chain) list += e.display + " -> ";
       throw Error(ErrorCode::Include, where,
                   "recursive superblock: " + list + file + " (a diagram cannot contain itself)");
     }
-  const auto text = readTextFile(file);
-  if (!text) {
-    std::error_code ec;
-    const bool exists = fs::exists(file, ec);
-    throw Error(ErrorCode::Include, where,
-                "cannot read sub-diagram file '" + file + "'" + (exists ? "" : ": no such file") + " (written as '" +
-                    written.text + "', relative to the directory of the file that names it)");
+  auto cached = load.parsed.find(canonical);
+  if (cached == load.parsed.end()) {
+    const auto text = readTextFile(file);
+    if (!text) {
+      std::error_code ec;
+      const bool exists = fs::exists(file, ec);
+      throw Error(ErrorCode::Include, where,
+                  "cannot read sub-diagram file '" + file + "'" + (exists ? "" : ": no such file") +
+                      " (written as '" + written.text + "', relative to the directory of the file that names it)");
+    }
+    try {
+      cached = load.parsed.emplace(canonical, parseJsonText(*text, file)).first;
+    } catch (const Error& e) {
+      Location l = e.where();
+      l.block_path = block_path;
+      throw Error(e.code(), l, e.message());
+    }
   }
-  Json doc;
-  try {
-    doc = parseJsonText(*text, file);
-  } catch (const Error& e) {
-    Location l = e.where();
-    l.block_path = block_path;
-    throw Error(e.code(), l, e.message());
-  }
-  chain.push_back({canonical, file});
-  return doc;
+  load.chain.push_back({canonical, file});
+  return cached->second;
 }
 
 }  // namespace superblock::detail

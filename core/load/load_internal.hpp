@@ -47,6 +47,10 @@ struct Loading {
   const Registry& registry;
   const LoadOptions& options;
   std::vector<ChainEntry> chain;
+  // Sub-diagram files parsed so far, by canonical path: a file used by many SuperBlocks is read once.
+  std::map<std::filesystem::path, Json> parsed = {};
+  std::size_t blocks = 0;  // blocks loaded so far, every use of a sub-diagram counted (limits::kMaxBlocks)
+  int depth = 0;           // SuperBlocks enclosing the level being loaded (limits::kMaxSuperblockDepth)
 };
 
 // Builds the overrides of a diagram's variables once its declarations are known.
@@ -72,10 +76,11 @@ Json readDiagramFile(const std::filesystem::path& file);
 std::vector<std::vector<VariableDef>> resolveExtends(Json& doc, std::string& file,
                                                      std::vector<std::string>& extended);
 
-// The sub-diagram file that SuperBlock `block_path` names (`written`, at `where`), parsed, and put
-// on the chain (the caller takes it off once loaded). `file` gets its resolved path.
-Json readSubDiagram(const Text& written, const Location& where, const std::string& block_path,
-                    std::vector<ChainEntry>& chain, std::string& file);
+// The sub-diagram file that SuperBlock `block_path` names (`written`, at `where`), parsed (once per
+// loadDiagram(): kept in load.parsed), and put on load.chain (the caller takes it off once loaded).
+// `file` gets its resolved path.
+const Json& readSubDiagram(const Text& written, const Location& where, const std::string& block_path,
+                           Loading& load, std::string& file);
 
 // overrides.cpp
 

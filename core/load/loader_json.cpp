@@ -6,6 +6,8 @@
 #include <sstream>
 #include <vector>
 
+#include "superblock/host/limits.hpp"
+
 namespace superblock::detail {
 
 std::pair<std::size_t, std::size_t> lineColumn(const std::string& text, std::size_t index) {
@@ -89,18 +91,23 @@ namespace {
 
 // Follows the parser's events to know the pointer of the value being read, so that a repeated key
 // (which nlohmann silently overwrites) can be reported where it is.
+// Refuses nesting deeper than limits::kMaxJsonDepth as it is read, before the document exists.
 class DuplicateKeyCheck {
  public:
+  explicit DuplicateKeyCheck(const std::string& file) : file_(file) {}
+
   bool operator()(int, nlohmann::detail::parse_event_t event, Json& parsed) {
     using E = nlohmann::detail::parse_event_t;
     switch (event) {
       case E::object_start:
-        enterValue();
-        stack_.push_back({true, {}, {}, 0});
-        break;
       case E::array_start:
         enterValue();
-        stack_.push_back({false, {}, {}, 0});
+        if (stack_.size() >= static_cast<std::size_t>(limits::kMaxJsonDepth))
+          throw Error(ErrorCode::Json, {file_, pointer(stack_.size()), ""},
+                      std::string("JSON nested deeper than ") + std::to_string(limits::kMaxJsonDepth) +
+                          " levels of arrays and objects: the " + (event == E::object_start ? "object" : "array") +
+                          " here is at level " + std::to_string(stack_.size() + 1));
+        stack_.push_back({event == E::object_start, {}, {}, 0});
         break;
       case E::key: {
         Frame& f = stack_.back();
@@ -147,6 +154,7 @@ class DuplicateKeyCheck {
     return p;
   }
 
+  const std::string& file_;
   std::vector<Frame> stack_;
   std::optional<std::pair<std::string, std::string>> duplicate_;
 };
@@ -160,7 +168,7 @@ std::string stripNlohmannPrefix(const std::string& what) {
 }  // namespace
 
 Json parseJsonText(const std::string& text, const std::string& file) {
-  DuplicateKeyCheck check;
+  DuplicateKeyCheck check(file);
   Json doc;
   try {
     doc = Json::parse(text, std::ref(check));

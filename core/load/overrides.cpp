@@ -5,6 +5,7 @@
 
 #include "load/load_internal.hpp"
 #include "load/units.hpp"
+#include "superblock/host/limits.hpp"
 
 namespace superblock::detail {
 
@@ -39,7 +40,15 @@ std::vector<VariableDef> setOverrides(const std::vector<VariableDef>& declared,
       v.where = def.where;  // base_dir empty: relative to the current directory
       def.ready = std::move(v);
     } else {
-      Json parsed = Json::parse(text, nullptr, /*allow_exceptions=*/false);
+      const auto shallow = [&](int depth, nlohmann::detail::parse_event_t event, Json&) {
+        using E = nlohmann::detail::parse_event_t;
+        if ((event == E::object_start || event == E::array_start) && depth >= limits::kMaxJsonDepth)
+          throw Error(ErrorCode::ParamValue, def.where,
+                      "--set " + name + ": the value is nested deeper than " +
+                          std::to_string(limits::kMaxJsonDepth) + " levels of arrays and objects");
+        return true;
+      };
+      Json parsed = Json::parse(text, shallow, /*allow_exceptions=*/false);
       def.numeric = (parsed.is_number() || parsed.is_array()) ? parsed : Json(text);
     }
     out.push_back(std::move(def));

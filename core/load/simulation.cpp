@@ -2,6 +2,7 @@
 #include "load/simulation.hpp"
 
 #include "load/units.hpp"
+#include "superblock/host/limits.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -14,8 +15,7 @@ namespace detail {
 
 namespace {
 
-// More base steps than a run could take; a guard against t_final / step overflowing the counters.
-constexpr double kMaxSteps = 1e12;
+using limits::kMaxSteps;  // a guard against t_final / step overflowing the counters
 
 struct Rule {
   double minimum = 0.0;

@@ -1,6 +1,7 @@
 // The structural block types of the core: SuperBlock, Inport and Outport. compile() flattens them:
 // inside a sub-diagram Inport/Outport are aliases of the superblock's ports and never run; only at
 // the root do they become blocks (a zero source and a sink, the ends of a linearization).
+#include "superblock/host/limits.hpp"
 #include "superblock/host/registry.hpp"
 
 namespace superblock {
@@ -10,6 +11,9 @@ constexpr const char* kWidthDoc = "signal width; -1 infers it from the connected
 
 void checkWidth(const Params& p, long width) {
   if (width == 0 || width < -1) p.fail("width", "width must be a positive integer, or -1 to infer it");
+  if (width > limits::kMaxWidth)
+    p.fail("width", "width " + std::to_string(width) + " is above the limit of " + std::to_string(limits::kMaxWidth) +
+                        " elements of one signal");
 }
 
 class RootInport final : public Block {

@@ -1,4 +1,5 @@
 #include "superblock/sdk/block.hpp"
+#include "superblock/host/limits.hpp"
 
 #include "superblock/sdk/codegen.hpp"
 #include "superblock/sdk/declare.hpp"
@@ -167,6 +168,11 @@ void makePorts(Block& b) {
         for (PortSpec& s : r.from(b)) add(r, std::move(s));
       } else if (r.count) {
         const int n = r.count(b);
+        if (n > limits::kMaxPorts)
+          throw Error(ErrorCode::ParamValue, b.where_,
+                      "block '" + b.where_.block_path + "' would have " + std::to_string(n) + " ports " + r.name +
+                          "1.." + r.name + std::to_string(n) + ", above the limit of " +
+                          std::to_string(limits::kMaxPorts) + " ports of one block");
         for (int k = 1; k <= n; ++k) add(r, {r.name + std::to_string(k), -1, r.doc});
       } else {
         add(r, {r.name, -1, r.doc});

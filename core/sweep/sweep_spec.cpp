@@ -5,7 +5,9 @@
 #include <set>
 
 #include "load/loader_json.hpp"
+#include "load/loader_values.hpp"
 #include "superblock/host/engine.hpp"
+#include "superblock/host/limits.hpp"
 #include "superblock/host/sweep.hpp"
 
 namespace superblock::sweep {
@@ -229,6 +231,13 @@ SweepSpec loadSweep(const std::filesystem::path& file) {
     if (c.contains("final")) spec.final = r.names(c["final"], "/collect/final", "\"final\"", spec.final_ptr);
     if (c.contains("max_abs")) spec.max_abs = r.names(c["max_abs"], "/collect/max_abs", "\"max_abs\"", spec.max_abs_ptr);
   }
+  // The case count without overflow (a product of counts wraps silently).
+  double cases = static_cast<double>(spec.runs);
+  for (const auto& g : spec.grid) cases *= static_cast<double>(g.values.size());
+  if (cases > static_cast<double>(limits::kMaxSweepCases))
+    r.fail(ErrorCode::ParamValue, spec.monte_carlo ? "/monte_carlo/runs" : "/grid",
+           "the sweep has " + detail::formatNumber(cases) + " cases, above the limit of " +
+               std::to_string(limits::kMaxSweepCases) + " cases of one sweep");
   if (doc.contains("signals")) {
     if (!doc["signals"].is_boolean())
       r.fail(ErrorCode::ParamKind, "/signals", "\"signals\" must be true or false, got " + jsonTypeName(doc["signals"]));

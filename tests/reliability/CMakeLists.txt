@@ -6,6 +6,11 @@ superblock_add_test(test_invalid_corpus SOURCES test_invalid_corpus.cpp ${_cli_h
   PLUGINS superblock superblock_std superblock_aero superblock_adaptive)
 target_include_directories(test_invalid_corpus PRIVATE "${PROJECT_SOURCE_DIR}/tests/cli")
 
+# Small hostile inputs through the CLI, each under a time and an address-space limit (issue 23).
+superblock_add_test(test_hostile_sizes SOURCES test_hostile_sizes.cpp ${_cli_helpers}
+  PLUGINS superblock superblock_std superblock_aero superblock_adaptive)
+target_include_directories(test_hostile_sizes PRIVATE "${PROJECT_SOURCE_DIR}/tests/cli")
+
 superblock_add_test(test_determinism SOURCES test_determinism.cpp ${_cli_helpers}
   LIBS Qt6::Core
   PLUGINS superblock superblock_std superblock_aero superblock_adaptive)
