@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "simulate/simulate_internal.hpp"
+#include "superblock/host/limits.hpp"
 #include "superblock/sdk/codegen.hpp"
 #include "superblock/sdk/declare.hpp"
 #include "superblock/host/model.hpp"
@@ -32,7 +33,12 @@ struct sb_call;
 typedef void (*sb_fn)(const sb_call*, double, int, long);
 struct sb_call { sb_fn fn; void* block; int index; int* current; };
 struct sb_env { double* S; double* XD; const double* P; void* const* F; char* R; const sb_call* C; int (*G)(void*, int, int); void* M; };
-int sb_abi() { return )" + std::to_string(AcceleratedPlan::kAbi) + "; }\n";
+int sb_abi() { return )" + std::to_string(AcceleratedPlan::kAbi) + "; }\n"
+    "static inline double sb_sum(const double* p, long n) { double s = 0.0; for (long i = 0; i < n; ++i) s += p[i]; return s; }\n";
+
+// Above this many elements a port, a state vector or a table is written as a loop or a call,
+// not one statement per element: the source, and the compiler's time and memory, stay bounded.
+constexpr int kUnroll = limits::kAcceleratorUnrollWidth;
 
 constexpr const char* kLocals =
     "  double* const S = e->S; double* const XD = e->XD; const double* const P = e->P; void* const* const F = e->F;\n"
@@ -165,7 +171,7 @@ class Accelerator::PassWriter {
       return {codegen::Arg::Value, "P[" + std::to_string(a_.plan_->numbers_.size() - 1) + "]", {}, {}};
     }
     Expr numbers(const double* v, int n) override {
-      if (!a_.options_.inline_numbers) {
+      if (!a_.options_.inline_numbers || n > kUnroll) {
         const std::size_t at = a_.plan_->numbers_.size();
         a_.plan_->numbers_.insert(a_.plan_->numbers_.end(), v, v + n);
         return {codegen::Arg::ConstPtr, "(P + " + std::to_string(at) + ")", {}, {}};
@@ -321,8 +327,10 @@ class Accelerator::PassWriter {
         "void sb_advance(const sb_env* e, double* x, double t, double h, long tick) {\n"
         "  update(e, x, t, tick);\n  step(e, x, t, h, tick);\n}\n";
     std::string s = "static inline __attribute__((always_inline)) void step(const sb_env* e, double* x, double t, double h, long tick) {\n";
-    // Unrolled: with constant indices the compiler keeps k1..k4 and x_tmp in registers.
+    // Unrolled: with constant indices the compiler keeps k1..k4 and x_tmp in registers; a long
+    // state vector is a loop (the same operations per element).
     auto loop = [&](const std::string& body) {
+      if (n > static_cast<std::size_t>(kUnroll)) return "  for (long i = 0; i < " + N + "; ++i) " + body + ";\n";
       std::string out;
       for (std::size_t i = 0; i < n; ++i) {
         std::string b = body;
@@ -365,7 +373,7 @@ class Accelerator::PassWriter {
     auto* gen = dynamic_cast<GeneratesCode*>(b.block.get());
     const std::size_t numbers = plan_->numbers_.size(), fields = plan_->fields_.size();
     const std::string sum = major && method == GeneratesCode::Method::Output ? writtenSum(b) : "";
-    const bool wrote = gen && gen->writeCode(method, w);
+    const bool wrote = gen && !wide(b) && gen->writeCode(method, w);
     if (wrote && w.kernels() && std::find(kernels_.begin(), kernels_.end(), w.kernels()) == kernels_.end())
       kernels_.push_back(w.kernels());
     if (wrote && w.calledSelf()) {
@@ -395,12 +403,26 @@ class Accelerator::PassWriter {
     return code + sum + "  }\n";
   }
 
+  // A block with a port or state vector wider than kUnroll is called: its statements could be one
+  // per element.
+  bool wide(const ModelBlock& b) const {
+    if (b.nx > kUnroll || b.nxd > kUnroll) return true;
+    for (const std::vector<int>* ports : {&b.inputs, &b.outputs})
+      for (int sig : *ports)
+        if (m_.signal_list_[static_cast<std::size_t>(sig)].width > kUnroll) return true;
+    return false;
+  }
+
   // The statement that adds what block b wrote to the major pass's finiteness sum ("" if none).
   std::string writtenSum(const ModelBlock& b) {
     std::vector<std::string> terms;
     for (int sig : b.outputs) {
       const ModelSignal& s = m_.signal_list_[static_cast<std::size_t>(sig)];
       if (s.view) continue;
+      if (s.width > kUnroll) {
+        terms.push_back("sb_sum(S + " + std::to_string(s.offset) + ", " + std::to_string(s.width) + ")");
+        continue;
+      }
       for (int k = 0; k < s.width; ++k) terms.push_back("S[" + std::to_string(s.offset + static_cast<std::size_t>(k)) + "]");
     }
     if (terms.empty()) return "";

@@ -31,7 +31,8 @@ std::string planCompiler() {
 
 std::string planFlags() { return kFlags.join(' ').toStdString(); }
 
-void compilePlan(const std::string& cxx, const fs::path& source, const fs::path& library, const fs::path& kept) {
+void compilePlan(const std::string& cxx, const fs::path& source, const fs::path& library) {
+  std::error_code ec;
   QProcess p;
   p.setProcessChannelMode(QProcess::MergedChannels);
   p.start(QString::fromStdString(cxx), QStringList(kFlags) << "-o" << QString::fromStdString(library.string())
@@ -41,8 +42,10 @@ void compilePlan(const std::string& cxx, const fs::path& source, const fs::path&
                                                 "' for the accelerated plan (set SUPERBLOCK_CXX to one)");
   if (!p.waitForFinished(300000) || p.exitStatus() != QProcess::NormalExit || p.exitCode() != 0) {
     const std::string log = p.readAll().left(2000).toStdString();
-    throw Error(ErrorCode::Accelerator, {}, "the C++ compiler '" + cxx + "' failed on the accelerated plan " +
-                                                kept.string() + ":\n" + log);
+    throw Error(ErrorCode::Accelerator, {}, "the C++ compiler '" + cxx + "' failed on the accelerated plan (" +
+                                                std::to_string(fs::file_size(source, ec)) +
+                                                " bytes of source, removed; the run goes on interpreted if it "
+                                                "can):\n" + log);
   }
 }
 

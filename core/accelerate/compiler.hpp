@@ -12,9 +12,8 @@ std::string planCompiler();
 // The flags of the generated code, space-separated (a plan's cache key includes them).
 std::string planFlags();
 // Compiles `source` into the shared library `library` with `cxx`. Throws Error(Accelerator) when
-// the compiler cannot be run, or when it fails: then naming `kept` (where the caller keeps the
-// source) and the start of the compiler's output.
-void compilePlan(const std::string& cxx, const std::filesystem::path& source, const std::filesystem::path& library,
-                 const std::filesystem::path& kept);
+// the compiler cannot be run, or when it fails: then with the size of the source (which the caller
+// removes) and the start of the compiler's output.
+void compilePlan(const std::string& cxx, const std::filesystem::path& source, const std::filesystem::path& library);
 
 }  // namespace superblock

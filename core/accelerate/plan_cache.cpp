@@ -137,9 +137,10 @@ void loadPlan(AcceleratedPlan& plan, const std::string& source) {
       if (!out) throw Error(ErrorCode::Accelerator, {}, "cannot write " + tmp_cpp.string());
     }
     try {
-      compilePlan(cxx, tmp_cpp, tmp, cpp);
+      compilePlan(cxx, tmp_cpp, tmp);
     } catch (const Error&) {
-      fs::rename(tmp_cpp, cpp, ec);  // kept for the report
+      // Nothing of a failed build stays in the cache (a failed source was once 1.2 MB).
+      fs::remove(tmp_cpp, ec);
       fs::remove(tmp, ec);
       throw;
     }

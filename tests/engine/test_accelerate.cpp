@@ -12,8 +12,10 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <string>
+#include <vector>
 
 #include <sys/stat.h>
 #include <unistd.h>
@@ -28,6 +30,7 @@
 #include "superblock/host/model.hpp"
 #include "superblock/testing.hpp"
 #include "accelerate/accelerate.hpp"  // core/: stepsItself()
+#include "superblock/host/limits.hpp"
 
 namespace {
 
@@ -404,15 +407,79 @@ TEST_F(Accelerate, MissingCompilerIsAClearError) {
   EXPECT_NE(std::string(e.what()).find("SUPERBLOCK_CXX"), std::string::npos) << e.what();
 }
 
-TEST_F(Accelerate, FailingCompilerNamesTheSource) {
+TEST_F(Accelerate, FailingCompilerLeavesNothingInTheCache) {
   const Error e = acceleratorError("false");  // runs, exits 1
   EXPECT_EQ(e.code(), ErrorCode::Accelerator);
   const std::string what = e.what();
-  EXPECT_NE(what.find("the C++ compiler 'false' failed on the accelerated plan"), std::string::npos) << what;
-  const std::size_t at = what.find(cache_.string());
-  ASSERT_NE(at, std::string::npos) << what;
-  const std::string path = what.substr(at, what.find(".cpp", at) + 4 - at);
-  EXPECT_TRUE(fs::exists(path)) << path;  // the source is kept for the report
+  EXPECT_NE(what.find("the C++ compiler 'false' failed on the accelerated plan ("), std::string::npos) << what;
+  EXPECT_NE(what.find(" bytes of source, removed"), std::string::npos) << what;
+  // Issue 23: a failed source (1.2 MB for a wide Gain) was left in the cache.
+  std::vector<std::string> left;
+  for (const auto& f : fs::directory_iterator(cache_ / "accelerator")) left.push_back(f.path().filename().string());
+  EXPECT_TRUE(left.empty()) << left.front();
+}
+
+// The source of the plan that accelerate() just compiled (kept beside the library).
+std::string planSource(const AccelerateReport& rep) {
+  std::ifstream in(fs::path(rep.library).replace_extension(".cpp"));
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// Issue 23: a Gain of width 5,000 was one statement per element (32 s and 1 GB to compile; at
+// 20,000 the compiler ran out of memory). Blocks with a port wider than kAcceleratorUnrollWidth
+// are called, and their finiteness sums are loops: the source does not grow with the width.
+TEST_F(Accelerate, WideBlocksAreCalledAndTheSourceDoesNotGrow) {
+  std::map<int, std::size_t> size;
+  for (int n : {limits::kAcceleratorUnrollWidth + 1, 5000}) {
+    SCOPED_TRACE(n);
+    json amplitude = json::array();
+    for (int i = 0; i < n; ++i) amplitude.push_back(1.0 + 0.001 * i);
+    const json doc = {
+        {"format", "superblock/1"}, {"name", "wide"},
+        {"simulation", {{"t_final", 0.05}, {"step", 0.001}, {"solver", "rk4"}}},
+        {"blocks", {{{"id", "src"}, {"type", "Sine"}, {"params", {{"amplitude", amplitude}, {"frequency", 3.0}}}},
+                    {{"id", "k"}, {"type", "Gain"}, {"params", {{"K", 2.5}}}},
+                    {{"id", "int"}, {"type", "Integrator"}}}},
+        {"connections", json::array({json::array({"src.y", "k.u"}), json::array({"k.y", "int.u"})})},
+        {"log", json::array({{{"signal", "int.y"}}})}};
+    auto ref = load(doc, thesis() / "wide_test.json"), fast = load(doc, thesis() / "wide_test.json");
+    const AccelerateReport rep = accelerate(*fast);
+    EXPECT_EQ(rep.inlined, 0);
+    EXPECT_GT(rep.called, 0);
+    expectSameRun(simulate(*fast), simulate(*ref));
+    size[n] = planSource(rep).size();
+  }
+  // Only the numbers in the text differ (offsets and widths of a few more digits).
+  const std::size_t narrow = size.begin()->second, wide = size.rbegin()->second;
+  EXPECT_LT(wide, narrow + 200) << narrow << " bytes at width 17, " << wide << " at 5000";
+}
+
+// Many scalar states, every block inlined: the fused rk4 step is a loop over the state vector
+// above kAcceleratorUnrollWidth states, bit for bit the unrolled operations.
+TEST_F(Accelerate, LongStateVectorStepIsALoop) {
+  const int n = 40;
+  json blocks = json::array({{{"id", "src"}, {"type", "Constant"}, {"params", {{"value", 1.5}}}}});
+  json connections = json::array(), log = json::array();
+  for (int i = 0; i < n; ++i) {
+    const std::string k = "k" + std::to_string(i), x = "x" + std::to_string(i);
+    blocks.push_back({{"id", k}, {"type", "Gain"}, {"params", {{"K", 1.0 + 0.25 * i}}}});
+    blocks.push_back({{"id", x}, {"type", "Integrator"}, {"params", {{"x0", 0.01 * i}}}});
+    connections.push_back(json::array({"src.y", k + ".u"}));
+    connections.push_back(json::array({k + ".y", x + ".u"}));
+    log.push_back({{"signal", x + ".y"}});
+  }
+  for (const char* solver : {"rk4", "euler"}) {
+    SCOPED_TRACE(solver);
+    const json doc = {{"format", "superblock/1"}, {"name", "many_states"},
+                      {"simulation", {{"t_final", 0.5}, {"step", 0.001}, {"solver", solver}}},
+                      {"blocks", blocks}, {"connections", connections}, {"log", log}};
+    auto ref = load(doc, thesis() / "many_states_test.json"), fast = load(doc, thesis() / "many_states_test.json");
+    const AccelerateReport rep = accelerate(*fast);
+    EXPECT_GE(rep.inlined, 2 * n);  // the Gains and Integrators; the fused step needs an inlined stage
+    EXPECT_NE(planSource(rep).find("for (long i = 0; i < " + std::to_string(n) + "; ++i) x[i] = 1.0 * x[i]"),
+              std::string::npos);
+    expectSameRun(simulate(*fast), simulate(*ref));
+  }
 }
 
 // A library whose constructor creates `marker`: what another user could plant in a cache.
