@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Fuzz the diagram loader+checker and the Table CSV reader with libFuzzer (clang-14, ASan+UBSan).
-#   scripts/fuzz.sh [SECONDS_PER_TARGET] [TARGET...]     (default: 600 s, fuzz_diagram fuzz_table)
+# Fuzz the diagram loader+checker, the Table CSV reader and the sweep file with its --resume path
+# with libFuzzer (clang-14, ASan+UBSan).
+#   scripts/fuzz.sh [SECONDS_PER_TARGET] [TARGET...]     (default: 600 s, fuzz_diagram fuzz_table fuzz_sweep)
 # Configures and builds build-fuzz (SUPERBLOCK_FUZZ=ON, engine and plugins instrumented), seeds
 # each target from diagrams/ and tests/data/ (plus the loader test data), runs it, and prints the
 # executions, the rate and the findings (crash-/leak-/timeout-/oom- files in build-fuzz/findings/).
@@ -8,13 +9,15 @@
 # Exit status 1 if any target found something. JOBS (default 2) sets the build parallelism.
 # ASAN_OPTIONS defaults to malloc_context_size=0 (no allocation stacks: the same checks, faster);
 # reproduce a finding with full stacks by running the target on the file without it.
-# FUZZ_TIMEOUT (default 10 s) is libFuzzer's -timeout: a unit running longer is a finding.
+# FUZZ_TIMEOUT (default 10 s) is libFuzzer's -timeout: a unit running longer is a finding. The
+# targets themselves default to -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=2048
+# (tests/fuzz/fuzz_support.hpp), so a target run by hand has the same limits.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 secs=${1:-600}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(fuzz_diagram fuzz_table)
+[ ${#targets[@]} -gt 0 ] || targets=(fuzz_diagram fuzz_table fuzz_sweep)
 build=build-fuzz
 sanitize="-fsanitize=address,undefined -fno-sanitize-recover=undefined"
 
@@ -31,6 +34,8 @@ seed() {  # seed files of a target, one per line
   case "$1" in
     fuzz_diagram) find diagrams tests/data tests/loader/data -name '*.json' -not -name superblock.schema.json ;;
     fuzz_table) find diagrams tests/data -name '*.csv' ;;
+    # Sweep files, and a sweep with the results.csv of its run (tests/fuzz/fuzz_sweep.cpp).
+    fuzz_sweep) grep -rl --include='*.json' 'superblock-sweep/1' tests/sweep/data tests/data/invalid; find tests/fuzz/seeds -name 'sweep_*' ;;
   esac
 }
 
@@ -41,6 +46,8 @@ options() {  # libFuzzer options of a target
     fuzz_diagram) echo -max_len=16384 -entropic_scale_per_exec_time=1 ;;
     # Tables: a few hundred rows; the reader is line by line.
     fuzz_table) echo -max_len=8192 ;;
+    # A sweep file and a results.csv of a few dozen rows.
+    fuzz_sweep) echo -max_len=8192 ;;
   esac
 }
 

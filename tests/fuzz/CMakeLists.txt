@@ -9,7 +9,7 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "SUPERBLOCK_FUZZ needs clang (libFuzzer), not ${CMAKE_CXX_COMPILER_ID}")
 endif()
 
-foreach(target fuzz_diagram fuzz_table)
+foreach(target fuzz_diagram fuzz_table fuzz_sweep)
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE superblock_core superblock_testing)
   target_compile_options(${target} PRIVATE -fsanitize=fuzzer)

@@ -3,7 +3,9 @@
 // entries link to the seeds' own folders, so that an input written there resolves the relative
 // includes and data files of the seed it came from (the seed corpus is the thesis, the example
 // diagrams and the test data). The folder is in /dev/shm when there is one (the input is written
-// there at every execution) and is removed when the fuzzer exits normally.
+// there at every execution) and is removed when the fuzzer exits normally. Each target also gets
+// the resource limits below by default, so that running a target by hand finds what
+// scripts/fuzz.sh finds.
 #pragma once
 
 #include <cerrno>
@@ -12,6 +14,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -23,9 +26,10 @@ namespace fuzz_support {
 inline const superblock::Registry& registry() { return superblock::testing::registry(); }
 
 // The folder the inputs are written to: <root>/in. Both <root> and <root>/in link to every entry
-// of diagrams/thesis and tests/loader/data, and "aux" to tests/data/invalid/aux, so that the seeds
-// resolve their includes, bases and data files: "ctrl.json", "data/afti_f16.json", "aux/good.csv",
-// "sub/ctrl.json", and the scenarios' "../closed_loop.json".
+// of diagrams/thesis, tests/loader/data and tests/sweep/data, and "aux" to tests/data/invalid/aux,
+// so that the seeds resolve their includes, bases and data files: "ctrl.json",
+// "data/afti_f16.json", "aux/good.csv", "sub/ctrl.json", the scenarios' "../closed_loop.json",
+// and the sweeps' "noisy_lag.json".
 inline const std::filesystem::path& scratch() {
   namespace fs = std::filesystem;
   static const fs::path root = [] {
@@ -39,7 +43,7 @@ inline const std::filesystem::path& scratch() {
     fs::create_directories(in);
     for (const fs::path& d : {root, in}) {
       std::error_code ec;
-      for (const fs::path& from : {src / "diagrams" / "thesis", src / "tests" / "loader" / "data"})
+      for (const fs::path& from : {src / "diagrams" / "thesis", src / "tests" / "loader" / "data", src / "tests" / "sweep" / "data"})
         for (const auto& e : fs::directory_iterator(from)) fs::create_symlink(e.path(), d / e.path().filename(), ec);
       fs::create_symlink(src / "tests" / "data" / "invalid" / "aux", d / "aux", ec);
     }
@@ -76,4 +80,25 @@ inline std::filesystem::path write(const std::string& name, const std::uint8_t* 
   return path;
 }
 
+// libFuzzer's options by default, before those of the command line (which win): a unit that
+// runs longer than 10 s or makes the process use more than 2 GB is a finding (issue 23: the
+// next resource-exhaustion input must not pass as slow). -malloc_limit_mb makes one oversized
+// allocation a finding at once, with its stack, rather than when the RSS has grown.
+inline const std::vector<std::string>& defaultOptions() {
+  static const std::vector<std::string> options = {"-rss_limit_mb=2048", "-malloc_limit_mb=2048", "-timeout=10"};
+  return options;
+}
+
 }  // namespace fuzz_support
+
+extern "C" int LLVMFuzzerInitialize(int* argc, char*** argv) {
+  static std::vector<char*> args;
+  args.assign(*argv, *argv + *argc);
+  std::vector<char*> defaults;
+  for (const std::string& o : fuzz_support::defaultOptions()) defaults.push_back(const_cast<char*>(o.c_str()));
+  args.insert(args.begin() + (args.empty() ? 0 : 1), defaults.begin(), defaults.end());
+  args.push_back(nullptr);
+  *argc = static_cast<int>(args.size() - 1);
+  *argv = args.data();
+  return 0;
+}
