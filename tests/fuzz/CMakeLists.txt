@@ -2,6 +2,11 @@
 # CMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link,address,undefined so that the engine and the plugins
 # are instrumented too; scripts/fuzz.sh does all of it in build-fuzz.
 option(SUPERBLOCK_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+
+# The sweep harness in every build: its seeds and the hostile inputs of issue 23, replayed.
+superblock_add_test(test_fuzz_replay SOURCES test_fuzz_replay.cpp fuzz_sweep.cpp
+  PLUGINS superblock_std superblock_aero superblock_adaptive)
+
 if(NOT SUPERBLOCK_FUZZ)
   return()
 endif()
