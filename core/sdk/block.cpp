@@ -165,7 +165,13 @@ void makePorts(Block& b) {
     for (const PortRule& r : rules) {
       if (r.when && !r.when(b)) continue;
       if (r.from) {
-        for (PortSpec& s : r.from(b)) add(r, std::move(s));
+        std::vector<PortSpec> named = r.from(b);
+        if (named.size() > static_cast<std::size_t>(limits::kMaxPorts))
+          throw Error(ErrorCode::ParamValue, b.where_,
+                      "block '" + b.where_.block_path + "' would have " + std::to_string(named.size()) +
+                          " ports " + r.name + ", above the limit of " + std::to_string(limits::kMaxPorts) +
+                          " ports of one block");
+        for (PortSpec& s : named) add(r, std::move(s));
       } else if (r.count) {
         const int n = r.count(b);
         if (n > limits::kMaxPorts)
