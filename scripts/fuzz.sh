@@ -36,6 +36,7 @@ seed() {  # seed files of a target, one per line
     fuzz_table) find diagrams tests/data -name '*.csv' ;;
     # Sweep files, and a sweep with the results.csv of its run (tests/fuzz/fuzz_sweep.cpp).
     fuzz_sweep) grep -rl --include='*.json' 'superblock-sweep/1' tests/sweep/data tests/data/invalid; find tests/fuzz/seeds -name 'sweep_*' ;;
+    fuzz_model_description) find tests/fmi ../shared/reference-fmus -name '*.xml' -o -name '*.xml.in' 2>/dev/null || true ;;
   esac
 }
 
@@ -48,6 +49,8 @@ options() {  # libFuzzer options of a target
     fuzz_table) echo -max_len=8192 ;;
     # A sweep file and a results.csv of a few dozen rows.
     fuzz_sweep) echo -max_len=8192 ;;
+    # Model descriptions: the Reference FMUs' are up to 8 kB.
+    fuzz_model_description) echo -max_len=32768 -rss_limit_mb=2048 ;;
   esac
 }
 
