@@ -15,11 +15,14 @@
 
 namespace {
 
-// The columns of grid_mc.json's results.csv, probed once per process.
+// grid_mc.json and the columns of its results.csv, probed once per process.
+const superblock::sweep::SweepSpec& resumedSweep() {
+  static const superblock::sweep::SweepSpec spec = superblock::sweep::loadSweep(
+      std::filesystem::path(SUPERBLOCK_SOURCE_DIR) / "tests" / "sweep" / "data" / "grid_mc.json");
+  return spec;
+}
 const superblock::sweep::Layout& layout() {
-  static const superblock::sweep::Layout l = superblock::sweep::Layout::probe(
-      superblock::sweep::loadSweep(std::filesystem::path(SUPERBLOCK_SOURCE_DIR) / "tests" / "sweep" / "data" / "grid_mc.json"),
-      fuzz_support::registry());
+  static const superblock::sweep::Layout l = superblock::sweep::Layout::probe(resumedSweep(), fuzz_support::registry());
   return l;
 }
 
@@ -44,7 +47,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string_view results = input.substr(cut + kSeparator.size());
   const auto csv = fuzz_support::write("results.csv", reinterpret_cast<const std::uint8_t*>(results.data()), results.size());
   try {
-    (void)superblock::sweep::resumeResults(csv, layout());
+    (void)superblock::sweep::resumeResults(csv, layout(), resumedSweep());
   } catch (const superblock::Error&) {
     // a results file that is not this sweep's, reported
   }
