@@ -9,6 +9,7 @@
 
 #include "compile/compile_internal.hpp"
 #include "load/simulation.hpp"
+#include "superblock/host/limits.hpp"
 #include "superblock/sdk/instance_rate.hpp"
 
 namespace superblock {
@@ -119,6 +120,10 @@ void Compiler::resolveSampleTimes() {
         const std::optional<double> k = detail::stepsOf(v, h);
         if (!k || (period && *k < 1.0))
           throw Error(ErrorCode::SampleTime, st ? st_where : n.where, detail::notOnStepGrid(name, h, false));
+        if (*k > static_cast<double>(limits::kMaxPeriodTicks))
+          throw Error(ErrorCode::SampleTime, st ? st_where : n.where,
+                      name + " is " + num(*k) + " base steps of " + num(h) + " s, above the limit of " +
+                          std::to_string(limits::kMaxPeriodTicks) + " base steps");
         return static_cast<std::int64_t>(*k);
       };
       period_ticks_[f] = ticks(r.period, "", true);

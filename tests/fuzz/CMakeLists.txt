@@ -2,6 +2,11 @@
 # CMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link,address,undefined so that the engine and the plugins
 # are instrumented too; scripts/fuzz.sh does all of it in build-fuzz.
 option(SUPERBLOCK_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+
+# The sweep harness in every build: its seeds and the hostile inputs of issue 23, replayed.
+superblock_add_test(test_fuzz_replay SOURCES test_fuzz_replay.cpp fuzz_sweep.cpp
+  PLUGINS superblock_std superblock_aero superblock_adaptive)
+
 if(NOT SUPERBLOCK_FUZZ)
   return()
 endif()
@@ -9,7 +14,7 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "SUPERBLOCK_FUZZ needs clang (libFuzzer), not ${CMAKE_CXX_COMPILER_ID}")
 endif()
 
-foreach(target fuzz_diagram fuzz_table)
+foreach(target fuzz_diagram fuzz_table fuzz_sweep)
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE superblock_core superblock_testing)
   target_compile_options(${target} PRIVATE -fsanitize=fuzzer)
