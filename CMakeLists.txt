@@ -41,7 +41,6 @@ include(cmake/SuperblockInstall.cmake)
 add_subdirectory(core)
 add_subdirectory(blocks)
 add_subdirectory(plugins)
-add_subdirectory(fmu_export)
 add_subdirectory(runner)
 
 # What running a diagram needs, and nothing else (quickstart.sh run builds this target): the CLI,

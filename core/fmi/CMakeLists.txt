@@ -9,3 +9,4 @@ target_link_libraries(superblock_fmi PUBLIC superblock_core Qt6::Core PRIVATE Pk
 # cache/private_dir.hpp: the rule of every cache folder.
 target_include_directories(superblock_fmi PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 superblock_install(superblock_fmi DESTINATION ${CMAKE_INSTALL_LIBDIR})
+add_subdirectory(export)

@@ -1,4 +1,4 @@
-# superblock export-fmu: the thin FMU binary (C, links only libc), the FMU runtime it loads (the
+# superblock export-fmu (in core/fmi/, beside the reader and the archive it uses): the thin FMU binary (C, links only libc), the FMU runtime it loads (the
 # engine's stepping form behind the FMI 3 and FMI 2 co-simulation functions), and the exporter the
 # CLI links. Both libraries are built next to libsuperblock.so, where the exporter finds them.
 enable_language(C)

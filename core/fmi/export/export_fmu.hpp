@@ -5,7 +5,7 @@
 //   modelDescription.xml
 //   resources/superblock/fmu.json        what the runtime needs: variables, value references, --set
 //   resources/diagram/...                the diagram, its sub-diagrams and data files (relative layout kept)
-//   binaries/<platform>/<id>.so          the thin loader (fmu_export/loader.c): links only libc
+//   binaries/<platform>/<id>.so          the thin loader (core/fmi/export/loader.c): links only libc
 //   binaries/<platform>/<id>/manifest.txt  the bundled libraries, dependencies first, the runtime last
 //   binaries/<platform>/<id>/lib*.so.*   the runtime, the engine and every library they and the
 //                                        plugins need beyond glibc, libstdc++ and libgcc
