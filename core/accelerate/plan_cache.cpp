@@ -29,52 +29,11 @@ AcceleratedPlan::~AcceleratedPlan() = default;  // QLibrary is complete here; th
 
 namespace {
 
-// What a cache folder must be (cache/private_dir.hpp), for the messages.
-constexpr const char* kPrivate = "the cache must be a folder of this user that no one else can write";
+constexpr cache::CacheKind kPlans{"accelerator", "the accelerator cache", "the plans of this process are cached",
+                                  "for the accelerated plan", ErrorCode::Accelerator};
 
-// $XDG_CACHE_HOME/superblock/accelerator, else ~/.cache/superblock/accelerator; empty if neither is set.
-fs::path userCacheDir() {
-  if (const char* d = std::getenv("XDG_CACHE_HOME"); d && *d) return fs::path(d) / "superblock" / "accelerator";
-  if (const char* h = std::getenv("HOME"); h && *h) return fs::path(h) / ".cache" / "superblock" / "accelerator";
-  return {};
-}
-
-// The plans of this process when the user's cache folder cannot be used: one folder, made again
-// if it went away, removed at exit.
-fs::path processCacheDir() {
-  static std::mutex making;
-  static fs::path dir;
-  const std::lock_guard<std::mutex> lock(making);
-  if (dir.empty() || !cache::whyNotPrivateDir(dir).empty()) {
-    std::string why;
-    dir = cache::makeProcessDir("superblock-accelerator-", why);
-    if (dir.empty())
-      throw Error(ErrorCode::Accelerator, {},
-                  "no private folder for the accelerated plan: " + why + " (set SUPERBLOCK_CACHE_DIR)");
-  }
-  return dir;
-}
-
-// The folder of the plans, private to this user: $SUPERBLOCK_CACHE_DIR/accelerator (an Error when
-// it is not private: the user asked for it), else the user's cache folder, else this process's,
-// saying why in `warning`. Never a folder of a fixed name that another user could make first.
-fs::path cacheDir(std::string& warning) {
-  if (const char* d = std::getenv("SUPERBLOCK_CACHE_DIR"); d && *d) {
-    const fs::path dir = fs::path(d) / "accelerator";
-    if (const std::string why = cache::makePrivateDir(dir); !why.empty())
-      throw Error(ErrorCode::Accelerator, {}, "cannot use the accelerator cache " + dir.string() +
-                                                  " (SUPERBLOCK_CACHE_DIR): it " + why + "; " + kPrivate);
-    return dir;
-  }
-  const fs::path user = userCacheDir();
-  const std::string why = user.empty() ? "" : cache::makePrivateDir(user);
-  if (!user.empty() && why.empty()) return user;
-  const fs::path dir = processCacheDir();
-  warning = user.empty() ? std::string("no user cache folder (neither XDG_CACHE_HOME nor HOME is set)")
-                         : "not using the accelerator cache " + user.string() + ": it " + why + " (" + kPrivate + ")";
-  warning += "; the plans of this process are cached in " + dir.string() + ", removed at exit";
-  return dir;
-}
+// The folder of the plans (cache::cacheDir).
+fs::path cacheDir(std::string& warning) { return cache::cacheDir(kPlans, warning); }
 
 // A new empty file dir/plan-KEY.XXXXXX<suffix>, created exclusively (mkstemps, mode 0600).
 fs::path freshFile(const fs::path& dir, const std::string& key, const std::string& suffix) {

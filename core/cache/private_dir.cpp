@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <map>
 #include <mutex>
 #include <utility>
 #include <vector>
@@ -90,6 +91,46 @@ fs::path makeProcessDir(const std::string& prefix, std::string& why) {
   made.add(name);
   why = whyNotPrivateDir(name);  // a file system without owners or modes
   return why.empty() ? fs::path(name) : fs::path();
+}
+
+namespace {
+// $XDG_CACHE_HOME/superblock/<name>, else ~/.cache/superblock/<name>; empty if neither is set.
+fs::path userCacheDir(const char* name) {
+  if (const char* d = std::getenv("XDG_CACHE_HOME"); d && *d) return fs::path(d) / "superblock" / name;
+  if (const char* h = std::getenv("HOME"); h && *h) return fs::path(h) / ".cache" / "superblock" / name;
+  return {};
+}
+}  // namespace
+
+fs::path processCacheDir(const CacheKind& kind) {
+  static std::mutex making;
+  static std::map<std::string, fs::path> dirs;
+  const std::lock_guard<std::mutex> lock(making);
+  fs::path& dir = dirs[kind.name];
+  if (dir.empty() || !whyNotPrivateDir(dir).empty()) {
+    std::string why;
+    dir = makeProcessDir(std::string("superblock-") + kind.name + "-", why);
+    if (dir.empty()) throw Error(kind.code, {}, std::string("no private folder ") + kind.need + ": " + why + " (set SUPERBLOCK_CACHE_DIR)");
+  }
+  return dir;
+}
+
+fs::path cacheDir(const CacheKind& kind, std::string& warning) {
+  if (const char* d = std::getenv("SUPERBLOCK_CACHE_DIR"); d && *d) {
+    const fs::path dir = fs::path(d) / kind.name;
+    if (const std::string why = makePrivateDir(dir); !why.empty())
+      throw Error(kind.code, {}, std::string("cannot use ") + kind.what + " " + dir.string() + " (SUPERBLOCK_CACHE_DIR): it " +
+                                     why + "; " + kPrivateRule);
+    return dir;
+  }
+  const fs::path user = userCacheDir(kind.name);
+  const std::string why = user.empty() ? "" : makePrivateDir(user);
+  if (!user.empty() && why.empty()) return user;
+  const fs::path dir = processCacheDir(kind);
+  warning = user.empty() ? std::string("no user cache folder (neither XDG_CACHE_HOME nor HOME is set)")
+                         : std::string("not using ") + kind.what + " " + user.string() + ": it " + why + " (" + kPrivateRule + ")";
+  warning += std::string("; ") + kind.contents + " in " + dir.string() + ", removed at exit";
+  return dir;
 }
 
 }  // namespace superblock::cache

@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <string>
 
+#include "superblock/sdk/error.hpp"
+
 namespace superblock::cache {
 
 // Why `dir` is not a private folder of this user ("is a symbolic link", "can be written by its
@@ -29,5 +31,27 @@ std::string makePrivateDir(const std::filesystem::path& dir);
 // `prefix` and six random characters (mkdtemp: mode 0700), removed with what is in it when the
 // process exits (not when a forked child does). Empty, with `why` set, when none can be made.
 std::filesystem::path makeProcessDir(const std::string& prefix, std::string& why);
+
+// One cache of the project, for cacheDir() and its messages.
+struct CacheKind {
+  const char* name;      // the folder below the cache root: "accelerator", "fmu"
+  const char* what;      // "the accelerator cache", "the FMU cache"
+  const char* contents;  // what a process folder holds: "the plans of this process are cached"
+  const char* need;      // why a process folder is needed: "for the accelerated plan"
+  ErrorCode code;        // of the errors
+};
+
+// What a cache folder must be, for the messages.
+inline constexpr const char* kPrivateRule = "the cache must be a folder of this user that no one else can write";
+
+// The folder of the cache `kind`, private to this user: $SUPERBLOCK_CACHE_DIR/<name> (an Error when
+// it is not private: the user asked for it), else $XDG_CACHE_HOME/superblock/<name> or
+// ~/.cache/superblock/<name>, else processCacheDir(kind), saying why in `warning`. Never a folder of
+// a fixed name that another user could make first.
+std::filesystem::path cacheDir(const CacheKind& kind, std::string& warning);
+
+// This process's folder for the cache `kind` (makeProcessDir, made once, again if it went away).
+// Error(kind.code) when none can be made.
+std::filesystem::path processCacheDir(const CacheKind& kind);
 
 }  // namespace superblock::cache

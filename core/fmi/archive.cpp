@@ -8,7 +8,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <map>
-#include <mutex>
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -26,8 +25,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr const char* kPrivate = "the cache must be a folder of this user that no one else can write";
-
 [[noreturn]] void fail(const fs::path& fmu, const std::string& what) {
   throw Error(ErrorCode::Fmu, Location{fmu.string()}, what);
 }
@@ -44,46 +41,12 @@ struct Archive {
   ~Archive() { if (za) zip_discard(za); }
 };
 
-// $XDG_CACHE_HOME/superblock/fmu, else ~/.cache/superblock/fmu; empty if neither is set.
-fs::path userCacheDir() {
-  if (const char* d = std::getenv("XDG_CACHE_HOME"); d && *d) return fs::path(d) / "superblock" / "fmu";
-  if (const char* h = std::getenv("HOME"); h && *h) return fs::path(h) / ".cache" / "superblock" / "fmu";
-  return {};
-}
+constexpr cache::CacheKind kUnpacked{"fmu", "the FMU cache", "FMUs of this process are unpacked", "to unpack FMUs in",
+                                     ErrorCode::Io};
 
-// The unpacked FMUs of this process when no user cache can be used: one folder, removed at exit.
-fs::path processCacheDir() {
-  static std::mutex making;
-  static fs::path dir;
-  const std::lock_guard<std::mutex> lock(making);
-  if (dir.empty() || !cache::whyNotPrivateDir(dir).empty()) {
-    std::string why;
-    dir = cache::makeProcessDir("superblock-fmu-", why);
-    if (dir.empty())
-      throw Error(ErrorCode::Io, {}, "no private folder to unpack FMUs in: " + why + " (set SUPERBLOCK_CACHE_DIR)");
-  }
-  return dir;
-}
-
-// The folder of unpacked FMUs: $SUPERBLOCK_CACHE_DIR/fmu (an Error when it is not private: the
-// user asked for it), else the user's cache, else this process's, saying why in `warning`.
-fs::path cacheDir(std::string& warning) {
-  if (const char* d = std::getenv("SUPERBLOCK_CACHE_DIR"); d && *d) {
-    const fs::path dir = fs::path(d) / "fmu";
-    if (const std::string why = cache::makePrivateDir(dir); !why.empty())
-      throw Error(ErrorCode::Io, {}, "cannot use the FMU cache " + dir.string() + " (SUPERBLOCK_CACHE_DIR): it " + why +
-                                         "; " + kPrivate);
-    return dir;
-  }
-  const fs::path user = userCacheDir();
-  const std::string why = user.empty() ? "" : cache::makePrivateDir(user);
-  if (!user.empty() && why.empty()) return user;
-  const fs::path dir = processCacheDir();
-  warning = user.empty() ? std::string("no user cache folder (neither XDG_CACHE_HOME nor HOME is set)")
-                         : "not using the FMU cache " + user.string() + ": it " + why + " (" + kPrivate + ")";
-  warning += "; FMUs of this process are unpacked in " + dir.string() + ", removed at exit";
-  return dir;
-}
+// The folder of unpacked FMUs (cache::cacheDir).
+fs::path cacheDir(std::string& warning) { return cache::cacheDir(kUnpacked, warning); }
+fs::path processCacheDir() { return cache::processCacheDir(kUnpacked); }
 
 // Why an entry name cannot be unpacked as it is, or "".
 std::string badName(const std::string& name) {
@@ -355,7 +318,7 @@ UnpackedFmu openFmu(const fs::path& fmu, const ArchiveLimits& limits) {
       return result;
     } else {
       const fs::path process = processCacheDir();
-      result.cache_warning = "not using the unpacked FMU " + final_dir.string() + ": it " + why + " (" + kPrivate +
+      result.cache_warning = "not using the unpacked FMU " + final_dir.string() + ": it " + why + " (" + cache::kPrivateRule +
                              "); unpacked in " + process.string() + ", removed at exit";
       root = process;
       final_dir = root / result.sha256;
