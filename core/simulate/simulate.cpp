@@ -106,6 +106,28 @@ std::optional<Error> checkFinite(const Model& m, double t) {
 
 }  // namespace
 
+// The blocks whose outputs at an instant depend on the root Inports' values at that instant: the
+// Inports, and every block with a feedthrough input from one of these (sinks: any input). Empty
+// when recomputing only them would not be the same as a whole output pass: conditional superblocks
+// (an enable may follow an input), Newton-solved loops, no root Inports.
+static std::vector<char> reachedByRootInports(const Model& m) {
+  if (m.rootInports().empty() || m.hasConditionalSuperblocks() || m.loopCount() > 0) return {};
+  const std::vector<ModelBlock>& blocks = m.blocks();
+  std::vector<char> reached(blocks.size(), 0);
+  for (int b : m.rootInports()) reached[static_cast<std::size_t>(b)] = 1;
+  for (int f : m.order()) {  // producers before their feedthrough consumers
+    const ModelBlock& b = blocks[static_cast<std::size_t>(f)];
+    const int nout = static_cast<int>(b.block->outputs().size());
+    for (std::size_t i = 0; i < b.inputs.size() && !reached[static_cast<std::size_t>(f)]; ++i) {
+      if (!reached[static_cast<std::size_t>(m.signal(b.inputs[i]).block)]) continue;
+      bool feeds = nout == 0;
+      for (int j = 0; j < nout && !feeds; ++j) feeds = b.block->feedthrough(static_cast<int>(i), j);
+      if (feeds) reached[static_cast<std::size_t>(f)] = 1;
+    }
+  }
+  return reached;
+}
+
 struct Simulation::State {
   Model& m;
   std::chrono::steady_clock::time_point wall0 = std::chrono::steady_clock::now();
@@ -156,6 +178,7 @@ struct Simulation::State {
   bool started = false;
   bool computed = false;  // the open major step's output pass has run
   bool ended = false;     // error, stop, or the final tick's output pass done
+  std::vector<char> inputs_reach;  // reachedByRootInports: what recomputeOutputs() runs again
 
   State(Model& model, const SimulationOptions& options)
       : m(model), cols(model.logColumns()), ncol(cols.size() + 1), N(model.finalTick()), every(model.logTicks()),
@@ -189,6 +212,7 @@ struct Simulation::State {
         if (b.block->timeEvents() && b.sample_time.isContinuous() && !b.view) timed.push_back(f);
       }
     timed_at.assign(timed.size(), kNever);
+    inputs_reach = reachedByRootInports(m);
   }
 
   void writeRow(double at, const double* values) {
@@ -446,7 +470,9 @@ bool Simulation::recomputeOutputs() {
   s.guarded([&] {
     s.in_stage = false;
     const StepContext ctx{s.t, true, s.n};
-    if (s.on_grid) s.m.outputs(ctx);
+    // Only the root Inports have changed since the output pass: what they reach again.
+    if (s.on_grid && !s.inputs_reach.empty() && !s.m.accelerated()) s.m.outputsAgain(ctx, s.inputs_reach);
+    else if (s.on_grid) s.m.outputs(ctx);
     else s.m.offGridOutputs(ctx);
     if (std::optional<Error> bad = checkFinite(s.m, s.t)) {
       s.r.error = std::move(bad);

@@ -168,6 +168,12 @@ void Model::outputs(const StepContext& ctx) {
   }
 }
 
+void Model::outputsAgain(const StepContext& ctx, const std::vector<char>& blocks) {
+  walkPass(major_list_, current_,
+           [&](const PassEntry& e) { return blocks[static_cast<std::size_t>(e.index)] != 0 && due(e, ctx.tick); },
+           [&](const PassEntry& e) { e.block->output(ctx); });
+}
+
 void Model::updates(const StepContext& ctx) {
   if (accelerated_) {
     if (accelerated_->marked() != ctx.tick) markDueRates(ctx.tick);

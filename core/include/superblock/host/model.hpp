@@ -170,6 +170,10 @@ class Model {
   // stage): output() of the Continuous blocks, in order, with ctx.major == false. Views
   // (ModelBlock::view) are never called: their outputs are their input's storage.
   void outputs(const StepContext& ctx);
+  // After outputs(ctx) at the same major step on the grid: output() again of the blocks flagged in
+  // `blocks` (by index into blocks()) that are due, in order; for a caller that has written root
+  // Inports since (Simulation::recomputeOutputs). Not for conditional superblocks or an accelerated plan.
+  void outputsAgain(const StepContext& ctx, const std::vector<char>& blocks);
   // update() of the Discrete blocks that hit and of every Continuous block, in order, except the
   // blocks whose StepHints say update() does nothing.
   void updates(const StepContext& ctx);
