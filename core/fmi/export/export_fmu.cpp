@@ -117,11 +117,13 @@ fs::path withoutDebugInfo(const fs::path& file, const fs::path& out) {
   return out;
 }
 
-// The C and C++ runtime every process has: never bundled.
+// The C and C++ runtime every process has: never bundled. Nor a sanitizer's runtime (an ASan
+// build's libraries need it): it must be the process's own, loaded first, never a second copy.
 bool isSystemRuntime(const std::string& soname) {
   static const char* kNames[] = {"ld-linux", "libc.so", "libm.so", "libdl.so", "libpthread.so", "librt.so",
                                  "libresolv.so", "libutil.so", "libmvec.so", "libanl.so", "libstdc++.so",
-                                 "libgcc_s.so", "linux-vdso"};
+                                 "libgcc_s.so", "linux-vdso", "libasan.so", "libubsan.so", "liblsan.so",
+                                 "libtsan.so"};
   for (const char* n : kNames)
     if (soname.rfind(n, 0) == 0) return true;
   return false;
