@@ -214,8 +214,8 @@ TEST_P(FmuBlock, OncePerProcessIsEnforced) {
     EXPECT_NE(e.message().find("block 'm'"), std::string::npos) << e.message();
   }
   EXPECT_TRUE(sbt::run(d).complete());
-  const auto* plain = dynamic_cast<const superblock::OncePerProcess*>(
-      sbt::Diagram::fromJson(lagDiagram(GetParam(), "cs", sim)).model().blocks()[1].block.get());
+  sbt::Diagram other = sbt::Diagram::fromJson(lagDiagram(GetParam(), "cs", sim));
+  const auto* plain = dynamic_cast<const superblock::OncePerProcess*>(other.model().blocks()[1].block.get());
   ASSERT_NE(plain, nullptr);
   EXPECT_FALSE(plain->oncePerProcess());
 }

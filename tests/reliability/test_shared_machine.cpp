@@ -236,6 +236,7 @@ TEST(SharedMachine, NoPluginsFromTheWorkingFolderWhenTheExecutablePathIsUnknown)
     if (fd < 0 || ::chdir((dir / "bin").c_str()) != 0) ::_exit(78);
     ::dup2(fd, 1);
     ::dup2(fd, 2);
+    ::setenv("ASAN_OPTIONS", "detect_leaks=0", 1);  // LeakSanitizer reads /proc, empty here
     ::execl(SUPERBLOCK_CLI, SUPERBLOCK_CLI, "blocks", static_cast<char*>(nullptr));
     ::_exit(79);
   }

@@ -127,7 +127,8 @@ class Instance {
     if (start != 0.0)
       throw Error(ErrorCode::Usage, {}, "start time " + num(start) + " s: a Superblock FMU starts at t = 0");
     LoadOptions options;
-    for (const auto& [k, v] : config_.value("set", nlohmann::json::object()).items()) options.set[k] = v.get<std::string>();
+    const nlohmann::json set = config_.value("set", nlohmann::json::object());  // items() of a temporary would dangle
+    for (const auto& [k, v] : set.items()) options.set[k] = v.get<std::string>();
     for (const Var& v : vars_)
       if (v.kind == Var::Kind::Parameter && v.set) options.set[v.target] = num(v.value[0]);
     if (stop_defined) {

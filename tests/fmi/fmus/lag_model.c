@@ -283,7 +283,10 @@ bool lagDoStep(LagModel* m, double t_end, const char** why) {
 
 void lagTrip(const LagModel* m, double t) {
 #if defined(LAG_CRASH)
-  if (m->phase == LAG_RUNNING && reached(t, m->trip_time)) raise(SIGSEGV);
+  if (m->phase == LAG_RUNNING && reached(t, m->trip_time)) {
+    signal(SIGSEGV, SIG_DFL); /* also a sanitizer's handler: the process dies by the signal */
+    raise(SIGSEGV);
+  }
 #elif defined(LAG_HANG)
   if (m->phase == LAG_RUNNING && reached(t, m->trip_time))
     for (;;) sleep(1000);
