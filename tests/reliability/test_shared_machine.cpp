@@ -226,6 +226,10 @@ TEST(SharedMachine, NoPluginsFromTheWorkingFolderWhenTheExecutablePathIsUnknown)
   fs::copy_file(fs::path(SUPERBLOCK_PLUGIN_DIR) / "libsuperblock_std.so",
                 dir / "lib" / "superblock" / "plugins" / "libsuperblock_std.so");
   const fs::path log = dir / "blocks.txt";
+#if defined(__SANITIZE_ADDRESS__)
+  // The sanitizers read their options and LeakSanitizer its threads from /proc, hidden here.
+  GTEST_SKIP() << "under AddressSanitizer: LeakSanitizer cannot run without /proc (the default build runs this test)";
+#endif
   const pid_t pid = ::fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
@@ -236,7 +240,6 @@ TEST(SharedMachine, NoPluginsFromTheWorkingFolderWhenTheExecutablePathIsUnknown)
     if (fd < 0 || ::chdir((dir / "bin").c_str()) != 0) ::_exit(78);
     ::dup2(fd, 1);
     ::dup2(fd, 2);
-    ::setenv("ASAN_OPTIONS", "detect_leaks=0", 1);  // LeakSanitizer reads /proc, empty here
     ::execl(SUPERBLOCK_CLI, SUPERBLOCK_CLI, "blocks", static_cast<char*>(nullptr));
     ::_exit(79);
   }
